@@ -1,0 +1,1 @@
+//! The deck reader: card deck text -> validated `Model`, every error located.

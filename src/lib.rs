@@ -1,0 +1,10 @@
+//! hsm: head-spine crash model. Rigid bodies (bones) joined by deformable elements
+//! (soft tissue), driven by crash pulses, integrated by explicit central difference.
+//!
+//! Data flow: `deck` (text -> `Model`) -> `solver` (Model -> stream of `State`)
+//! -> `output` (listing, CSV, plot file).
+
+pub mod deck;
+pub mod model;
+pub mod output;
+pub mod state;

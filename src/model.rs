@@ -1,0 +1,254 @@
+//! The validated model: what the solver runs. It knows nothing of cards or text;
+//! the deck reader (`crate::deck`) builds it and checks every cross-reference, so
+//! every index stored here is valid and every number is in range.
+//!
+//! Units are the user's own, consistent set (the deck's `*UNITS` card only names
+//! them for headers). The one constant the program needs, standard gravity for
+//! pulses given in g, is `Solution::g_unit`, given in those units.
+
+use nalgebra::{Matrix3, Vector3};
+
+pub type Vec3 = Vector3<f64>;
+pub type Mat3 = Matrix3<f64>;
+
+/// Degree-of-freedom indices used by fixed flags, prescribed motion and loads.
+pub const DOF_NAMES: [&str; 6] = ["X", "Y", "Z", "RX", "RY", "RZ"];
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Model {
+    /// Deck file the model came from (for listings and messages).
+    pub source: String,
+    pub title: String,
+    pub units: Units,
+    pub solution: Solution,
+    /// Primary nodes: one rigid body each, in deck order.
+    pub bodies: Vec<Body>,
+    pub secondary_nodes: Vec<SecondaryNode>,
+    pub curves: Vec<Curve>,
+    pub springs: Vec<Spring>,
+    pub prescribed: Vec<PrescribedMotion>,
+    pub loads: Vec<AppliedLoad>,
+    pub outputs: OutputRequests,
+    pub plots: Vec<PlotRequest>,
+}
+
+/// Unit labels for headers and listings. They never scale anything.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Units {
+    pub length: String,
+    pub mass: String,
+    pub time: String,
+    pub force: String,
+}
+
+impl Default for Units {
+    /// Without a `*UNITS` card the program names dimensions only.
+    fn default() -> Self {
+        Units {
+            length: "L".into(),
+            mass: "M".into(),
+            time: "T".into(),
+            force: "F".into(),
+        }
+    }
+}
+
+/// Control and solution parameters (the `*CONTROL` card). Every default is stated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Solution {
+    /// Time step; `None` (blank field) means `dt_fraction` times the critical step estimate.
+    pub dt: Option<f64>,
+    /// Fraction of the critical step used when `dt` is blank. Default 0.9.
+    pub dt_fraction: f64,
+    /// End time of the run (required, > 0).
+    pub end_time: f64,
+    /// Interval of the listing's time-history tables. Default: end_time / 20.
+    pub print_interval: f64,
+    /// Interval of the CSV time histories. Default: end_time / 1000.
+    pub output_interval: f64,
+    /// Interval of the plot-file frames. Default: end_time / 50.
+    pub plot_interval: f64,
+    /// Gravity acceleration vector in deck units. Default zero.
+    pub gravity: Vec3,
+    /// Standard gravity in deck units, for pulses given in g. Default 9.80665 (SI);
+    /// a deck in mm and ms must say 9.80665e-3.
+    pub g_unit: f64,
+    /// Element count above which element loops run on several threads. Default 4096.
+    pub parallel_threshold: usize,
+}
+
+#[derive(Debug, Clone, PartialEq)]
+pub struct Body {
+    /// User id of the primary node.
+    pub id: u32,
+    /// Centre of gravity at t = 0, global axes.
+    pub position: Vec3,
+    pub mass: f64,
+    /// Inertia tensor about the centre of gravity in global axes at t = 0
+    /// (Ixx, Iyy, Izz on the diagonal, products of inertia as -Ixy etc. off it:
+    /// the tensor itself, symmetric positive definite for a free body).
+    pub inertia: Mat3,
+    /// Fixed degrees of freedom (X, Y, Z, RX, RY, RZ), in global axes.
+    pub fixed: [bool; 6],
+    /// Initial linear velocity of the centre of gravity.
+    pub velocity: Vec3,
+    /// Initial angular velocity, global axes.
+    pub angular_velocity: Vec3,
+}
+
+/// A point carried rigidly by a body: it has no degrees of freedom of its own.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SecondaryNode {
+    pub id: u32,
+    /// Index into `Model::bodies`.
+    pub body: usize,
+    /// Position at t = 0, global axes.
+    pub position: Vec3,
+}
+
+/// A node an element may attach to.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum NodeRef {
+    /// Index into `Model::bodies` (the body's centre of gravity).
+    Primary(usize),
+    /// Index into `Model::secondary_nodes`.
+    Secondary(usize),
+}
+
+/// Behaviour of a tabulated function outside its abscissae.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Extrapolation {
+    /// Hold the first/last ordinate (default: a pulse ending in 0 stays 0).
+    Hold,
+    /// Continue the first/last segment's slope (force-deflection laws).
+    Linear,
+}
+
+/// A tabulated function, linear between points; abscissae strictly increasing.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Curve {
+    pub id: u32,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    pub extrapolation: Extrapolation,
+}
+
+/// A curve used as a function of time, with the scale factors of its card:
+/// value(t) = value_scale * curve(time_start + t / time_scale).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TimeFunction {
+    /// Index into `Model::curves`.
+    pub curve: usize,
+    /// Ordinate multiplier (already includes g_unit for pulses given in g).
+    pub value_scale: f64,
+    /// Model time per curve abscissa unit (0.001 for a curve in ms in a deck in s).
+    pub time_scale: f64,
+    /// Curve abscissa that corresponds to model time zero (curve units).
+    pub time_start: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum SpringLaw {
+    /// f = stiffness * deflection.
+    Linear { stiffness: f64 },
+    /// f = scale * curve(deflection); curve index into `Model::curves`.
+    Tabulated { curve: usize, scale: f64 },
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SpringAction {
+    /// Acts in tension and compression.
+    Both,
+    /// Ligament: acts only when the deflection exceeds the slack; never pushes.
+    TensionOnly,
+    /// Facet: acts only when shortened; never pulls.
+    CompressionOnly,
+}
+
+/// Axial spring-damper between two nodes. Tension positive.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Spring {
+    pub id: u32,
+    pub nodes: [NodeRef; 2],
+    pub law: SpringLaw,
+    pub action: SpringAction,
+    /// Linear viscous coefficient on the elongation rate.
+    pub damping: f64,
+    /// Free length (resolved: taken from the initial geometry when the card leaves it blank).
+    pub free_length: f64,
+    /// Slack of a tension-only spring: deflection at which it starts to pull. Default 0.
+    pub slack: f64,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MotionKind {
+    Acceleration,
+    Velocity,
+    Displacement,
+}
+
+/// Prescribed motion of one degree of freedom (global axes) of a body.
+/// Rotational motion is about the global axis through the centre of gravity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PrescribedMotion {
+    pub body: usize,
+    /// 0..6: X, Y, Z, RX, RY, RZ.
+    pub dof: usize,
+    pub kind: MotionKind,
+    pub function: TimeFunction,
+}
+
+/// A force (dof 0..3) or moment (dof 3..6) component in global axes at a node.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AppliedLoad {
+    pub node: NodeRef,
+    pub dof: usize,
+    pub function: TimeFunction,
+}
+
+/// What goes into the CSV time histories. `None` means every item.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct OutputRequests {
+    pub bodies: Option<Vec<usize>>,
+    pub secondary_nodes: Option<Vec<usize>>,
+    pub springs: Option<Vec<usize>>,
+}
+
+/// A time-history plot the user asks `hsm-plot` to draw by default:
+/// a CSV channel name, with an optional title.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlotRequest {
+    pub channel: String,
+    pub title: String,
+}
+
+impl Model {
+    /// World position of a node at t = 0.
+    pub fn initial_position(&self, node: NodeRef) -> Vec3 {
+        match node {
+            NodeRef::Primary(b) => self.bodies[b].position,
+            NodeRef::Secondary(s) => self.secondary_nodes[s].position,
+        }
+    }
+
+    /// The body a node belongs to.
+    pub fn body_of(&self, node: NodeRef) -> usize {
+        match node {
+            NodeRef::Primary(b) => b,
+            NodeRef::Secondary(s) => self.secondary_nodes[s].body,
+        }
+    }
+
+    /// User id of a node, for messages and headers.
+    pub fn node_id(&self, node: NodeRef) -> u32 {
+        match node {
+            NodeRef::Primary(b) => self.bodies[b].id,
+            NodeRef::Secondary(s) => self.secondary_nodes[s].id,
+        }
+    }
+
+    /// True when the body has at least one prescribed or fixed degree of freedom.
+    pub fn is_constrained(&self, body: usize) -> bool {
+        self.bodies[body].fixed.iter().any(|&f| f) || self.prescribed.iter().any(|p| p.body == body)
+    }
+}
