@@ -4,7 +4,11 @@
 //! Data flow: `deck` (text -> `Model`) -> `solver` (Model -> stream of `State`)
 //! -> `output` (listing, CSV, plot file).
 
+pub mod builder;
+pub mod curve;
 pub mod deck;
+pub mod elements;
 pub mod model;
 pub mod output;
+pub mod solver;
 pub mod state;

@@ -1,0 +1,184 @@
+//! Building a `Model` in code, without a deck: for tests, benchmarks and programs
+//! that generate models. The builder applies the same defaults as the deck reader
+//! but performs none of its checks.
+
+use crate::model::*;
+
+pub struct ModelBuilder {
+    pub model: Model,
+}
+
+impl ModelBuilder {
+    /// A model with `end_time`, step `dt` (None: from the estimate) and the deck's defaults.
+    pub fn new(title: &str, end_time: f64, dt: Option<f64>) -> Self {
+        ModelBuilder {
+            model: Model {
+                source: "<builder>".into(),
+                title: title.into(),
+                units: Units::default(),
+                solution: Solution {
+                    dt,
+                    dt_fraction: 0.9,
+                    end_time,
+                    print_interval: end_time / 20.0,
+                    output_interval: end_time / 1000.0,
+                    plot_interval: end_time / 50.0,
+                    gravity: Vec3::zeros(),
+                    g_unit: 9.80665,
+                    parallel_threshold: 4096,
+                },
+                bodies: vec![],
+                secondary_nodes: vec![],
+                curves: vec![],
+                springs: vec![],
+                prescribed: vec![],
+                loads: vec![],
+                outputs: OutputRequests::default(),
+                plots: vec![],
+            },
+        }
+    }
+
+    /// Adds a free body; returns its index (its id is index + 1).
+    pub fn body(&mut self, position: Vec3, mass: f64, inertia: Mat3) -> usize {
+        let id = (self.model.bodies.len() + 1) as u32;
+        self.model.bodies.push(Body {
+            id,
+            position,
+            mass,
+            inertia,
+            fixed: [false; 6],
+            velocity: Vec3::zeros(),
+            angular_velocity: Vec3::zeros(),
+        });
+        id as usize - 1
+    }
+
+    /// Adds a secondary node on `body`; returns its `NodeRef` (id 1000 + index + 1).
+    pub fn node(&mut self, body: usize, position: Vec3) -> NodeRef {
+        let i = self.model.secondary_nodes.len();
+        self.model.secondary_nodes.push(SecondaryNode {
+            id: 1001 + i as u32,
+            body,
+            position,
+        });
+        NodeRef::Secondary(i)
+    }
+
+    pub fn curve(&mut self, x: &[f64], y: &[f64], extrapolation: Extrapolation) -> usize {
+        let id = (self.model.curves.len() + 1) as u32;
+        self.model.curves.push(Curve {
+            id,
+            x: x.to_vec(),
+            y: y.to_vec(),
+            extrapolation,
+        });
+        id as usize - 1
+    }
+
+    /// Linear spring-damper with free length from the geometry; returns its index.
+    pub fn spring(&mut self, a: NodeRef, b: NodeRef, stiffness: f64, damping: f64) -> usize {
+        let free_length = (self.model.initial_position(b) - self.model.initial_position(a)).norm();
+        let id = (self.model.springs.len() + 1) as u32;
+        self.model.springs.push(Spring {
+            id,
+            nodes: [a, b],
+            law: SpringLaw::Linear { stiffness },
+            action: SpringAction::Both,
+            damping,
+            free_length,
+            slack: 0.0,
+        });
+        id as usize - 1
+    }
+
+    pub fn prescribe(&mut self, body: usize, dof: usize, kind: MotionKind, function: TimeFunction) {
+        self.model.prescribed.push(PrescribedMotion {
+            body,
+            dof,
+            kind,
+            function,
+        });
+    }
+
+    /// A time function of curve `curve` with unit scales.
+    pub fn function(curve: usize) -> TimeFunction {
+        TimeFunction {
+            curve,
+            value_scale: 1.0,
+            time_scale: 1.0,
+            time_start: 0.0,
+        }
+    }
+
+    pub fn build(self) -> Model {
+        self.model
+    }
+}
+
+/// The peer benchmark of `shared/peers/chain_problem.md`: N + 1 bodies stacked along z,
+/// six legs (k = 2e5, c = 10) in a hexapod between each pair, the base driven along x by
+/// a 15 g, 100 ms half-sine (tabulated on `pulse_points` points), SI units.
+pub fn hexapod_chain(n: usize, dt: f64, pulse_points: usize) -> Model {
+    let mut mb = ModelBuilder::new(&format!("hexapod chain N = {n}"), 0.25, Some(dt));
+    mb.model.solution.output_interval = 5e-4;
+    mb.model.solution.print_interval = 0.0125;
+    mb.model.solution.plot_interval = 0.005;
+    mb.model.units = Units {
+        length: "m".into(),
+        mass: "kg".into(),
+        time: "s".into(),
+        force: "N".into(),
+    };
+    for i in 0..=n {
+        let (mass, inertia) = if i == n {
+            (4.5, Vec3::new(0.022, 0.025, 0.016))
+        } else {
+            (0.2, Vec3::new(2e-4, 2e-4, 3e-4))
+        };
+        mb.body(
+            Vec3::new(0.0, 0.0, 0.02 * i as f64),
+            mass,
+            Mat3::from_diagonal(&inertia),
+        );
+    }
+    mb.model.bodies[0].fixed = [false, true, true, true, true, true];
+    // Attachment directions at multiples of 60 degrees, written exactly symmetric.
+    let h = 3f64.sqrt() / 2.0;
+    let dir = [
+        (1.0, 0.0),
+        (0.5, h),
+        (-0.5, h),
+        (-1.0, 0.0),
+        (-0.5, -h),
+        (0.5, -h),
+    ];
+    let r = 0.015;
+    for i in 0..n {
+        let z_lo = 0.02 * i as f64 + 0.005;
+        let z_up = 0.02 * (i + 1) as f64 - 0.005;
+        let lo: Vec<NodeRef> = [0, 2, 4]
+            .iter()
+            .map(|&k| mb.node(i, Vec3::new(r * dir[k].0, r * dir[k].1, z_lo)))
+            .collect();
+        let up: Vec<NodeRef> = [1, 3, 5]
+            .iter()
+            .map(|&k| mb.node(i + 1, Vec3::new(r * dir[k].0, r * dir[k].1, z_up)))
+            .collect();
+        for j in 0..3 {
+            mb.spring(lo[j], up[j], 2.0e5, 10.0);
+            mb.spring(lo[j], up[(j + 2) % 3], 2.0e5, 10.0);
+        }
+    }
+    let (a, period) = (15.0 * 9.80665, 0.1);
+    let xs: Vec<f64> = (0..pulse_points)
+        .map(|k| period * k as f64 / (pulse_points - 1) as f64)
+        .collect();
+    let ys: Vec<f64> = xs
+        .iter()
+        .map(|&t| -a * (std::f64::consts::PI * t / period).sin())
+        .collect();
+    let c = mb.curve(&xs, &ys, Extrapolation::Hold);
+    mb.prescribe(0, 0, MotionKind::Acceleration, ModelBuilder::function(c));
+    mb.build()
+}

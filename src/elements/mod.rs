@@ -1,0 +1,4 @@
+//! Deformable elements. One module per family; each family stores its elements
+//! together and computes their forces in one loop over the group.
+
+pub mod spring;

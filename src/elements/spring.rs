@@ -1,0 +1,175 @@
+//! Axial spring-damper between two points (primary or secondary nodes).
+//!
+//! With P1, P2 the current points, L = |P2 - P1|, u = (P2 - P1) / L, the elongation
+//! e = L - L0 and its rate r = u . (V2 - V1), the axial force (tension positive) is
+//!   f = f_s(e) + c r,
+//! f_s(e) = k e (linear) or scale * curve(e) (tabulated). A tension-only spring
+//! (ligament) uses e - slack and acts only while that is positive; a
+//! compression-only spring (facet) acts only while e < 0; while a one-sided spring
+//! acts, its total force is clipped at zero so a damper never makes a ligament push
+//! or a facet pull. The force +f u acts on P1 and -f u on P2.
+
+use crate::model::{Curve, Model, Spring, SpringAction, SpringLaw, Vec3};
+use crate::state::SpringState;
+
+/// Elastic law of one spring, resolved for the loop.
+#[derive(Debug, Clone, Copy)]
+pub enum Law {
+    Linear(f64),
+    Tabulated { curve: usize, scale: f64 },
+}
+
+/// Per-spring result of the last force evaluation.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct SpringOut {
+    pub length: f64,
+    pub rate: f64,
+    pub force: f64,
+    pub damping_force: f64,
+    /// Force on the first point, f u (the second point gets its negative).
+    pub force_vector: Vec3,
+}
+
+/// All springs of a model, stored together.
+#[derive(Debug, Clone)]
+pub struct SpringGroup {
+    /// Point indices (see `solver::points`) of the two ends.
+    pub ends: Vec<[u32; 2]>,
+    pub law: Vec<Law>,
+    pub action: Vec<SpringAction>,
+    pub damping: Vec<f64>,
+    pub free_length: Vec<f64>,
+    pub slack: Vec<f64>,
+}
+
+impl SpringGroup {
+    pub fn new(model: &Model, point_of: impl Fn(crate::model::NodeRef) -> usize) -> Self {
+        let n = model.springs.len();
+        let mut g = SpringGroup {
+            ends: Vec::with_capacity(n),
+            law: Vec::with_capacity(n),
+            action: Vec::with_capacity(n),
+            damping: Vec::with_capacity(n),
+            free_length: Vec::with_capacity(n),
+            slack: Vec::with_capacity(n),
+        };
+        for s in &model.springs {
+            g.ends
+                .push([point_of(s.nodes[0]) as u32, point_of(s.nodes[1]) as u32]);
+            g.law.push(law_of(s));
+            g.action.push(s.action);
+            g.damping.push(s.damping);
+            g.free_length.push(s.free_length);
+            g.slack.push(s.slack);
+        }
+        g
+    }
+
+    pub fn len(&self) -> usize {
+        self.ends.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.ends.is_empty()
+    }
+
+    /// Force of spring `i` from the current point positions and velocities.
+    #[inline]
+    pub fn evaluate(&self, i: usize, pos: &[Vec3], vel: &[Vec3], curves: &[Curve]) -> SpringOut {
+        let [a, b] = self.ends[i];
+        let (a, b) = (a as usize, b as usize);
+        let d = pos[b] - pos[a];
+        let length = d.norm();
+        // A zero length leaves the direction undefined; the force is then taken as zero
+        // (the reader refuses zero initial lengths, so this only arises mid-run).
+        let u = if length > 0.0 {
+            d / length
+        } else {
+            Vec3::zeros()
+        };
+        let rate = u.dot(&(vel[b] - vel[a]));
+        let e = length - self.free_length[i];
+        let c = self.damping[i];
+        let (force, damping_force) = match self.action[i] {
+            SpringAction::Both => {
+                let fd = c * rate;
+                (elastic(self.law[i], e, curves) + fd, fd)
+            }
+            SpringAction::TensionOnly => {
+                let ee = e - self.slack[i];
+                if ee > 0.0 {
+                    let fs = elastic(self.law[i], ee, curves);
+                    let f = (fs + c * rate).max(0.0);
+                    (f, f - fs)
+                } else {
+                    (0.0, 0.0)
+                }
+            }
+            SpringAction::CompressionOnly => {
+                if e < 0.0 {
+                    let fs = elastic(self.law[i], e, curves);
+                    let f = (fs + c * rate).min(0.0);
+                    (f, f - fs)
+                } else {
+                    (0.0, 0.0)
+                }
+            }
+        };
+        SpringOut {
+            length,
+            rate,
+            force,
+            damping_force,
+            force_vector: u * force,
+        }
+    }
+
+    /// Strain energy of spring `i` at the length of its evaluation `o`.
+    pub fn energy(&self, i: usize, o: &SpringOut, curves: &[Curve]) -> f64 {
+        let e = o.length - self.free_length[i];
+        let e = match self.action[i] {
+            SpringAction::Both => e,
+            SpringAction::TensionOnly => (e - self.slack[i]).max(0.0),
+            SpringAction::CompressionOnly => e.min(0.0),
+        };
+        match self.law[i] {
+            Law::Linear(k) => 0.5 * k * e * e,
+            Law::Tabulated { curve, scale } => scale * curves[curve].integral_from_zero(e),
+        }
+    }
+
+    /// Output state of spring `i`.
+    pub fn state(&self, i: usize, o: &SpringOut, curves: &[Curve]) -> SpringState {
+        SpringState {
+            length: o.length,
+            elongation: o.length - self.free_length[i],
+            rate: o.rate,
+            force: o.force,
+            damping_force: o.damping_force,
+            energy: self.energy(i, o, curves),
+        }
+    }
+
+    /// Largest stiffness the law can show (for the time-step estimate).
+    pub fn max_stiffness(&self, i: usize, curves: &[Curve]) -> f64 {
+        match self.law[i] {
+            Law::Linear(k) => k,
+            Law::Tabulated { curve, scale } => scale.abs() * curves[curve].max_abs_slope(),
+        }
+    }
+}
+
+fn law_of(s: &Spring) -> Law {
+    match s.law {
+        SpringLaw::Linear { stiffness } => Law::Linear(stiffness),
+        SpringLaw::Tabulated { curve, scale } => Law::Tabulated { curve, scale },
+    }
+}
+
+#[inline]
+fn elastic(law: Law, e: f64, curves: &[Curve]) -> f64 {
+    match law {
+        Law::Linear(k) => k * e,
+        Law::Tabulated { curve, scale } => scale * curves[curve].eval(e),
+    }
+}

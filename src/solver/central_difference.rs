@@ -1,0 +1,659 @@
+//! The explicit Newmark beta = 0 (central difference) integrator of the seed's flow
+//! chart, in its kick-drift-kick form:
+//!   v(n+1/2) = v(n) + dt/2 a(n),  x(n+1) = x(n) + dt v(n+1/2),
+//!   forces at (x(n+1), v*),       a(n+1) = F / m,  v(n+1) = v(n+1/2) + dt/2 a(n+1),
+//! which is Newmark's beta = 0, gamma = 1/2. Dampers see the predicted velocity
+//! v* = v(n+1/2) + dt/2 a(n), second-order accurate, so the scheme stays second order
+//! with damping. Free rotations use the splitting of `rotation`; bodies with fixed or
+//! prescribed rotations keep their angular velocity in world axes (see `constrained_rotation`).
+//!
+//! Everything is allocated in `new`; `step` allocates nothing.
+
+use super::dof::{Constrained, DofMode, dof_modes};
+use super::points::PointSet;
+use super::rotation::{free_rotation, rotate_world, rotation_matrix};
+use crate::elements::spring::{SpringGroup, SpringOut};
+use crate::model::{Mat3, Model, Vec3};
+use crate::state::{BodyState, Energies, NodeState, State};
+use nalgebra::{Matrix3, Quaternion, SymmetricEigen, UnitQuaternion};
+use rayon::prelude::*;
+
+pub struct CentralDifference<'m> {
+    model: &'m Model,
+    pub dt: f64,
+    pub step: u64,
+    mass: Vec<f64>,
+    inv_mass: Vec<f64>,
+    /// Principal moments and their inverses (0 where the moment is 0).
+    inertia: Vec<Vec3>,
+    inv_inertia: Vec<Vec3>,
+    /// Orientation of the principal axes at t = 0 (principal -> world).
+    q0: Vec<Quaternion<f64>>,
+    x0: Vec<Vec3>,
+    pub x: Vec<Vec3>,
+    pub v: Vec<Vec3>,
+    pub a: Vec<Vec3>,
+    v_pred: Vec<Vec3>,
+    q: Vec<Quaternion<f64>>,
+    pub rot: Vec<Mat3>,
+    /// Angular momentum in principal axes (bodies with free rotations).
+    l_body: Vec<Vec3>,
+    pub omega: Vec<Vec3>,
+    omega_pred: Vec<Vec3>,
+    /// Angular acceleration (bodies with constrained rotations; computed on demand otherwise).
+    alpha: Vec<Vec3>,
+    pub force: Vec<Vec3>,
+    pub moment: Vec<Vec3>,
+    ext_force: Vec<Vec3>,
+    ext_moment: Vec<Vec3>,
+    pub reaction_force: Vec<Vec3>,
+    pub reaction_moment: Vec<Vec3>,
+    modes: Vec<[DofMode; 6]>,
+    trans_free: Vec<bool>,
+    rot_free: Vec<bool>,
+    pub points: PointSet,
+    pub springs: SpringGroup,
+    pub spring_out: Vec<SpringOut>,
+    /// Springs at each point (CSR, spring index and sign), for the parallel gather.
+    incidence_first: Vec<usize>,
+    incidence: Vec<(u32, f64)>,
+    loads: Vec<(usize, usize, crate::model::TimeFunction)>,
+    parallel: bool,
+    work_external: f64,
+    work_reaction: f64,
+    dissipated: f64,
+    power_external: f64,
+    power_reaction: f64,
+    power_damping: f64,
+    energy0: f64,
+    planar: Vec<[f64; 3]>,
+}
+
+/// Principal moments and axes (a proper rotation) of a symmetric inertia tensor.
+pub fn principal_axes(inertia: &Mat3) -> (Vec3, Mat3) {
+    let eig = SymmetricEigen::new(*inertia);
+    let mut axes = eig.eigenvectors;
+    if axes.determinant() < 0.0 {
+        axes.column_mut(2).neg_mut();
+    }
+    (eig.eigenvalues, axes)
+}
+
+fn inverse_or_zero(x: f64) -> f64 {
+    if x > 0.0 { 1.0 / x } else { 0.0 }
+}
+
+impl<'m> CentralDifference<'m> {
+    pub fn new(model: &'m Model, dt: f64) -> Self {
+        let nb = model.bodies.len();
+        let mut inertia = Vec::with_capacity(nb);
+        let mut q0 = Vec::with_capacity(nb);
+        let mut rot = Vec::with_capacity(nb);
+        let mut to_body = Vec::with_capacity(nb);
+        for b in &model.bodies {
+            let (moments, axes) = principal_axes(&b.inertia);
+            inertia.push(moments.map(|m| m.max(0.0)));
+            let uq = UnitQuaternion::from_matrix(&axes);
+            q0.push(uq.into_inner());
+            rot.push(rotation_matrix(uq.quaternion()));
+            to_body.push(axes.transpose());
+        }
+        let points = PointSet::new(model, &to_body);
+        let springs = SpringGroup::new(model, |n| points.index(n));
+        let modes = dof_modes(model);
+        let trans_free = modes
+            .iter()
+            .map(|m| m[..3].iter().all(DofMode::is_free))
+            .collect();
+        let rot_free = modes
+            .iter()
+            .map(|m| m[3..].iter().all(DofMode::is_free))
+            .collect();
+
+        // Springs of each point, in spring order: the parallel gather sums in the same
+        // order as the serial scatter, so both give the same bits.
+        let np = points.len();
+        let mut incidence_first = vec![0usize; np + 1];
+        for e in &springs.ends {
+            incidence_first[e[0] as usize + 1] += 1;
+            incidence_first[e[1] as usize + 1] += 1;
+        }
+        for p in 0..np {
+            incidence_first[p + 1] += incidence_first[p];
+        }
+        let mut fill = incidence_first.clone();
+        let mut incidence = vec![(0u32, 0.0); 2 * springs.len()];
+        for (i, e) in springs.ends.iter().enumerate() {
+            for (end, sign) in [(e[0], 1.0), (e[1], -1.0)] {
+                incidence[fill[end as usize]] = (i as u32, sign);
+                fill[end as usize] += 1;
+            }
+        }
+        let loads = model
+            .loads
+            .iter()
+            .map(|l| (points.index(l.node), l.dof, l.function))
+            .collect();
+        let zeros = vec![Vec3::zeros(); nb];
+        let mass: Vec<f64> = model.bodies.iter().map(|b| b.mass).collect();
+        let mut s = CentralDifference {
+            model,
+            dt,
+            step: 0,
+            inv_mass: mass.iter().map(|&m| inverse_or_zero(m)).collect(),
+            mass,
+            inv_inertia: inertia
+                .iter()
+                .map(|i: &Vec3| i.map(inverse_or_zero))
+                .collect(),
+            inertia,
+            q0: q0.clone(),
+            x0: model.bodies.iter().map(|b| b.position).collect(),
+            x: model.bodies.iter().map(|b| b.position).collect(),
+            v: model.bodies.iter().map(|b| b.velocity).collect(),
+            a: zeros.clone(),
+            v_pred: zeros.clone(),
+            q: q0,
+            rot,
+            l_body: zeros.clone(),
+            omega: model.bodies.iter().map(|b| b.angular_velocity).collect(),
+            omega_pred: zeros.clone(),
+            alpha: zeros.clone(),
+            force: zeros.clone(),
+            moment: zeros.clone(),
+            ext_force: zeros.clone(),
+            ext_moment: zeros.clone(),
+            reaction_force: zeros.clone(),
+            reaction_moment: zeros,
+            modes,
+            trans_free,
+            rot_free,
+            spring_out: vec![SpringOut::default(); springs.len()],
+            points,
+            springs,
+            incidence_first,
+            incidence,
+            loads,
+            parallel: model.springs.len() > model.solution.parallel_threshold,
+            work_external: 0.0,
+            work_reaction: 0.0,
+            dissipated: 0.0,
+            power_external: 0.0,
+            power_reaction: 0.0,
+            power_damping: 0.0,
+            energy0: 0.0,
+            planar: vec![[0.0; 3]; nb],
+        };
+        s.start();
+        s
+    }
+
+    /// Run element loops on rayon's pool regardless of the model's threshold (tests, benchmarks).
+    pub fn set_parallel(&mut self, parallel: bool) {
+        self.parallel = parallel;
+    }
+
+    pub fn model(&self) -> &'m Model {
+        self.model
+    }
+
+    pub fn time(&self) -> f64 {
+        self.step as f64 * self.dt
+    }
+
+    fn constrained(&self, b: usize, d: usize) -> Constrained<'m> {
+        Constrained {
+            mode: self.modes[b][d],
+            curves: &self.model.curves,
+            dt: self.dt,
+        }
+    }
+
+    /// Initial conditions and the forces and accelerations at t = 0.
+    fn start(&mut self) {
+        for b in 0..self.x.len() {
+            for d in 0..6 {
+                if self.modes[b][d].is_free() {
+                    continue;
+                }
+                let c = self.constrained(b, d);
+                let v = if d < 3 {
+                    &mut self.v[b][d]
+                } else {
+                    &mut self.omega[b][d - 3]
+                };
+                *v = c.initial(*v).0;
+            }
+            if self.rot_free[b] {
+                let w_body = self.rot[b].transpose() * self.omega[b];
+                self.l_body[b] = self.inertia[b].component_mul(&w_body);
+            }
+        }
+        self.v_pred.copy_from_slice(&self.v);
+        self.omega_pred.copy_from_slice(&self.omega);
+        self.evaluate(0.0, true);
+        self.energy0 = self.kinetic_energy() + self.internal_energy();
+    }
+
+    /// One step from t to t + dt.
+    pub fn step(&mut self) {
+        let t = self.time();
+        let t1 = t + self.dt;
+        let (dt, h) = (self.dt, 0.5 * self.dt);
+        for b in 0..self.x.len() {
+            if self.trans_free[b] {
+                self.v[b] += h * self.a[b];
+                self.x[b] += dt * self.v[b];
+                self.v_pred[b] = self.v[b] + h * self.a[b];
+            } else {
+                for d in 0..3 {
+                    let c = self.constrained(b, d);
+                    let vh = c.half_step_velocity(t, self.v[b][d], self.a[b][d]);
+                    self.v[b][d] = vh;
+                    self.x[b][d] = match c.displacement(t1) {
+                        Some(u) => self.x0[b][d] + u,
+                        None => self.x[b][d] + dt * vh,
+                    };
+                    self.v_pred[b][d] = if c.mode.is_free() {
+                        vh + h * self.a[b][d]
+                    } else {
+                        c.velocity_acceleration(t1, vh).0
+                    };
+                }
+            }
+            if self.rot_free[b] {
+                let m_body = self.rot[b].transpose() * self.moment[b];
+                self.l_body[b] += h * m_body;
+                free_rotation(
+                    &mut self.q[b],
+                    &mut self.l_body[b],
+                    &self.inv_inertia[b],
+                    dt,
+                );
+                self.rot[b] = rotation_matrix(&self.q[b]);
+                let l_pred = self.l_body[b] + h * (self.rot[b].transpose() * self.moment[b]);
+                self.omega_pred[b] = self.rot[b] * self.inv_inertia[b].component_mul(&l_pred);
+            } else {
+                for d in 0..3 {
+                    let c = self.constrained(b, d + 3);
+                    let wh = c.half_step_velocity(t, self.omega[b][d], self.alpha[b][d]);
+                    self.omega[b][d] = wh;
+                    self.omega_pred[b][d] = if c.mode.is_free() {
+                        wh + h * self.alpha[b][d]
+                    } else {
+                        c.velocity_acceleration(t1, wh).0
+                    };
+                }
+                rotate_world(&mut self.q[b], &(dt * self.omega[b]));
+                self.rot[b] = rotation_matrix(&self.q[b]);
+            }
+        }
+        self.step += 1;
+        self.evaluate(t1, false);
+    }
+
+    /// Forces at time t from the current positions and predicted velocities, then the
+    /// accelerations and (unless `first`) the second half kick and the work increments.
+    fn evaluate(&mut self, t: f64, first: bool) {
+        self.point_kinematics();
+        self.element_forces();
+        self.body_forces(t);
+        let h = 0.5 * self.dt;
+        let mut p_ext = 0.0;
+        let mut p_reac = 0.0;
+        for b in 0..self.x.len() {
+            self.translational_acceleration(b, t, first);
+            if self.rot_free[b] {
+                if !first {
+                    self.l_body[b] += h * (self.rot[b].transpose() * self.moment[b]);
+                }
+                self.omega[b] = self.rot[b] * self.inv_inertia[b].component_mul(&self.l_body[b]);
+                self.reaction_moment[b] = Vec3::zeros();
+            } else {
+                self.constrained_rotation(b, t, first);
+            }
+            p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
+            p_reac += self.reaction_force[b].dot(&self.v[b])
+                + self.reaction_moment[b].dot(&self.omega[b]);
+        }
+        let p_damp: f64 = self
+            .spring_out
+            .iter()
+            .map(|o| o.damping_force * o.rate)
+            .sum();
+        if !first {
+            self.work_external += h * (self.power_external + p_ext);
+            self.work_reaction += h * (self.power_reaction + p_reac);
+            self.dissipated += h * (self.power_damping + p_damp);
+        }
+        self.power_external = p_ext;
+        self.power_reaction = p_reac;
+        self.power_damping = p_damp;
+    }
+
+    fn point_kinematics(&mut self) {
+        let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
+        let pts = &mut self.points;
+        let kin = |(body, offset): (&u32, &Vec3)| {
+            let b = *body as usize;
+            let r = rot[b] * offset;
+            (x[b] + r, v[b] + w[b].cross(&r))
+        };
+        if self.parallel {
+            (
+                pts.body.par_iter(),
+                pts.offset.par_iter(),
+                pts.pos.par_iter_mut(),
+                pts.vel.par_iter_mut(),
+            )
+                .into_par_iter()
+                .for_each(|(b, o, p, vel)| (*p, *vel) = kin((b, o)));
+        } else {
+            for ((b, o), (p, vel)) in pts
+                .body
+                .iter()
+                .zip(&pts.offset)
+                .zip(pts.pos.iter_mut().zip(pts.vel.iter_mut()))
+            {
+                (*p, *vel) = kin((b, o));
+            }
+        }
+    }
+
+    fn element_forces(&mut self) {
+        let curves = &self.model.curves;
+        let springs = &self.springs;
+        let pts = &mut self.points;
+        if self.parallel {
+            let (pos, vel) = (&pts.pos, &pts.vel);
+            self.spring_out
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(i, o)| *o = springs.evaluate(i, pos, vel, curves));
+            let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
+            pts.force.par_iter_mut().enumerate().for_each(|(p, f)| {
+                let mut acc = Vec3::zeros();
+                for &(i, sign) in &inc[first[p]..first[p + 1]] {
+                    acc += sign * out[i as usize].force_vector;
+                }
+                *f = acc;
+            });
+        } else {
+            pts.force.fill(Vec3::zeros());
+            for (i, o) in self.spring_out.iter_mut().enumerate() {
+                *o = springs.evaluate(i, &pts.pos, &pts.vel, curves);
+                let [a, b] = springs.ends[i];
+                pts.force[a as usize] += o.force_vector;
+                pts.force[b as usize] += -o.force_vector;
+            }
+        }
+    }
+
+    /// Element forces gathered on bodies, plus gravity and applied loads.
+    fn body_forces(&mut self, t: f64) {
+        let g = self.model.solution.gravity;
+        for b in 0..self.x.len() {
+            self.ext_force[b] = self.mass[b] * g;
+            self.ext_moment[b] = Vec3::zeros();
+        }
+        let curves = &self.model.curves;
+        for &(p, dof, ref f) in &self.loads {
+            let value = f.eval(curves, t);
+            let b = self.points.body[p] as usize;
+            let mut load = Vec3::zeros();
+            if dof < 3 {
+                load[dof] = value;
+                self.ext_force[b] += load;
+                self.ext_moment[b] += (self.points.pos[p] - self.x[b]).cross(&load);
+            } else {
+                load[dof - 3] = value;
+                self.ext_moment[b] += load;
+            }
+        }
+        let pts = &self.points;
+        for b in 0..self.x.len() {
+            let mut f = self.ext_force[b];
+            let mut m = self.ext_moment[b];
+            for &p in &pts.members[pts.first[b]..pts.first[b + 1]] {
+                let p = p as usize;
+                let fp = pts.force[p];
+                f += fp;
+                m += (pts.pos[p] - self.x[b]).cross(&fp);
+            }
+            self.force[b] = f;
+            self.moment[b] = m;
+        }
+    }
+
+    fn translational_acceleration(&mut self, b: usize, t: f64, first: bool) {
+        let h = 0.5 * self.dt;
+        let f = self.force[b];
+        if self.trans_free[b] {
+            self.a[b] = self.inv_mass[b] * f;
+            if !first {
+                self.v[b] += h * self.a[b];
+            }
+            self.reaction_force[b] = Vec3::zeros();
+            return;
+        }
+        for d in 0..3 {
+            let c = self.constrained(b, d);
+            if c.mode.is_free() {
+                self.a[b][d] = self.inv_mass[b] * f[d];
+                if !first {
+                    self.v[b][d] += h * self.a[b][d];
+                }
+                self.reaction_force[b][d] = 0.0;
+            } else {
+                let (v, a) = if first {
+                    c.initial(self.v[b][d])
+                } else {
+                    c.velocity_acceleration(t, self.v[b][d])
+                };
+                self.v[b][d] = v;
+                self.a[b][d] = a;
+                self.reaction_force[b][d] = self.mass[b] * a - f[d];
+            }
+        }
+    }
+
+    /// Euler's equations in world axes, I alpha + omega x (I omega) = M + R, with the
+    /// reaction R acting only on the constrained components c, whose alpha is known:
+    /// alpha_f = I_ff^-1 (M - omega x I omega - I_fc alpha_c)_f, R_c = (I alpha + omega x I omega - M)_c.
+    fn constrained_rotation(&mut self, b: usize, t: f64, first: bool) {
+        let h = 0.5 * self.dt;
+        let rot = self.rot[b];
+        let iw = rot * Matrix3::from_diagonal(&self.inertia[b]) * rot.transpose();
+        let w = if first {
+            self.omega[b]
+        } else {
+            self.omega_pred[b]
+        };
+        let gyro = w.cross(&(iw * w));
+        let m = self.moment[b];
+        let mut alpha = Vec3::zeros();
+        let mut free = [false; 3];
+        for d in 0..3 {
+            let c = self.constrained(b, d + 3);
+            free[d] = c.mode.is_free();
+            if !free[d] {
+                let (wv, al) = if first {
+                    c.initial(self.omega[b][d])
+                } else {
+                    c.velocity_acceleration(t, self.omega[b][d])
+                };
+                self.omega[b][d] = wv;
+                alpha[d] = al;
+            }
+        }
+        let rhs = m - gyro - iw * alpha; // alpha holds only the constrained components here
+        let nf = free.iter().filter(|&&f| f).count();
+        if nf > 0 {
+            // Solve the free block (1x1, 2x2 or 3x3) without allocating.
+            let idx: [usize; 3] = {
+                let mut k = [0; 3];
+                let mut n = 0;
+                for (d, &f) in free.iter().enumerate() {
+                    if f {
+                        k[n] = d;
+                        n += 1;
+                    }
+                }
+                k
+            };
+            let mut a = Matrix3::identity();
+            let mut r = Vec3::zeros();
+            for i in 0..nf {
+                r[i] = rhs[idx[i]];
+                for j in 0..nf {
+                    a[(i, j)] = iw[(idx[i], idx[j])];
+                }
+            }
+            let sol = a.lu().solve(&r).unwrap_or_else(Vec3::zeros);
+            for i in 0..nf {
+                alpha[idx[i]] = sol[i];
+            }
+        }
+        let reaction = iw * alpha + gyro - m;
+        for d in 0..3 {
+            if free[d] {
+                if !first {
+                    self.omega[b][d] += h * alpha[d];
+                }
+                self.reaction_moment[b][d] = 0.0;
+            } else {
+                self.reaction_moment[b][d] = reaction[d];
+            }
+        }
+        self.alpha[b] = alpha;
+    }
+
+    pub fn kinetic_energy(&self) -> f64 {
+        (0..self.x.len())
+            .map(|b| {
+                let w_body = self.rot[b].transpose() * self.omega[b];
+                0.5 * self.mass[b] * self.v[b].norm_squared()
+                    + 0.5 * w_body.dot(&self.inertia[b].component_mul(&w_body))
+            })
+            .sum()
+    }
+
+    pub fn internal_energy(&self) -> f64 {
+        let curves = &self.model.curves;
+        (0..self.springs.len())
+            .map(|i| self.springs.energy(i, &self.spring_out[i], curves))
+            .sum()
+    }
+
+    pub fn energies(&self) -> Energies {
+        let kinetic = self.kinetic_energy();
+        let internal = self.internal_energy();
+        Energies {
+            kinetic,
+            internal,
+            damping: self.dissipated,
+            external_work: self.work_external,
+            reaction_work: self.work_reaction,
+            balance_error: kinetic + internal + self.dissipated
+                - self.work_external
+                - self.work_reaction
+                - self.energy0,
+        }
+    }
+
+    /// Angular acceleration in world axes.
+    fn angular_acceleration(&self, b: usize) -> Vec3 {
+        if !self.rot_free[b] {
+            return self.alpha[b];
+        }
+        let rot = self.rot[b];
+        let w = self.omega[b];
+        let iw = rot * Matrix3::from_diagonal(&self.inertia[b]) * rot.transpose();
+        let inv = rot * Matrix3::from_diagonal(&self.inv_inertia[b]) * rot.transpose();
+        inv * (self.moment[b] - w.cross(&(iw * w)))
+    }
+
+    /// Rotation of body b from its orientation at t = 0.
+    pub fn rotation_from_initial(&self, b: usize) -> UnitQuaternion<f64> {
+        UnitQuaternion::new_normalize(self.q[b] * self.q0[b].conjugate())
+    }
+
+    /// Fill `state` (allocated once by `new_state`) with the current state.
+    pub fn fill_state(&mut self, state: &mut State) {
+        state.step = self.step;
+        state.time = self.time();
+        for b in 0..self.x.len() {
+            let rotation = self.rotation_from_initial(b);
+            let r = rotation.to_rotation_matrix().into_inner();
+            let raw = [
+                (-r[(1, 2)]).atan2(r[(2, 2)]),
+                r[(0, 2)].atan2(r[(2, 2)]),
+                r[(1, 0)].atan2(r[(0, 0)]),
+            ];
+            for (k, &angle) in raw.iter().enumerate() {
+                let prev = self.planar[b][k];
+                let turns = ((prev - angle) / std::f64::consts::TAU).round();
+                self.planar[b][k] = angle + turns * std::f64::consts::TAU;
+            }
+            state.bodies[b] = BodyState {
+                position: self.x[b],
+                rotation,
+                planar_angles: self.planar[b],
+                velocity: self.v[b],
+                angular_velocity: self.omega[b],
+                acceleration: self.a[b],
+                angular_acceleration: self.angular_acceleration(b),
+                reaction_force: self.reaction_force[b],
+                reaction_moment: self.reaction_moment[b],
+            };
+        }
+        let nb = self.x.len();
+        for (s, node) in state.nodes.iter_mut().enumerate() {
+            let p = nb + s;
+            let b = self.points.body[p] as usize;
+            let r = self.rot[b] * self.points.offset[p];
+            *node = NodeState {
+                position: self.x[b] + r,
+                velocity: self.v[b] + self.omega[b].cross(&r),
+            };
+        }
+        let curves = &self.model.curves;
+        for (i, s) in state.springs.iter_mut().enumerate() {
+            *s = self.springs.state(i, &self.spring_out[i], curves);
+        }
+        state.energies = self.energies();
+    }
+
+    /// A State sized for this model.
+    pub fn new_state(&self) -> State {
+        State {
+            step: 0,
+            time: 0.0,
+            bodies: vec![BodyState::default(); self.x.len()],
+            nodes: vec![NodeState::default(); self.model.secondary_nodes.len()],
+            springs: vec![Default::default(); self.springs.len()],
+            energies: Energies::default(),
+        }
+    }
+
+    /// First body whose state is not finite, if any.
+    pub fn first_non_finite_body(&self) -> Option<usize> {
+        (0..self.x.len()).find(|&b| {
+            !(self.x[b].iter().all(|c| c.is_finite())
+                && self.v[b].iter().all(|c| c.is_finite())
+                && self.omega[b].iter().all(|c| c.is_finite()))
+        })
+    }
+
+    /// Spring with the largest |elongation| relative to its free length.
+    pub fn most_strained_spring(&self) -> Option<usize> {
+        (0..self.springs.len()).max_by(|&i, &j| {
+            let s = |k: usize| {
+                let e = (self.spring_out[k].length - self.springs.free_length[k]).abs()
+                    / self.springs.free_length[k].max(f64::MIN_POSITIVE);
+                if e.is_nan() { f64::INFINITY } else { e }
+            };
+            s(i).total_cmp(&s(j))
+        })
+    }
+}

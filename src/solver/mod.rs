@@ -1,0 +1,11 @@
+//! Solvers: Model -> a stream of States.
+
+pub mod central_difference;
+pub mod dof;
+pub mod points;
+pub mod rotation;
+pub mod run;
+pub mod timestep;
+
+pub use central_difference::CentralDifference;
+pub use run::{RunError, RunReport, run, summary};
