@@ -4,6 +4,7 @@
 //! Data flow: `deck` (text -> `Model`) -> `solver` (Model -> stream of `State`)
 //! -> `output` (listing, CSV, plot file).
 
+pub mod analytic;
 pub mod builder;
 pub mod curve;
 pub mod deck;
