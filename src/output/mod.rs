@@ -1,9 +1,27 @@
 //! Result writers: listing, CSV time histories, plot file. They see only the
 //! `Model`, the `Summary` and `State` snapshots the solver hands them.
+//!
+//! [`OutputFolder`] fans a run out to the three writers; each is also usable alone.
+//! Every writer writes as the run goes through a `BufWriter`, keeps memory fixed
+//! at `begin` (nothing accumulates per step, nothing is allocated per `record`)
+//! and flushes in `finish`. The files are described in docs/output-format.md and
+//! docs/plot-file.md.
+
+pub mod channels;
+pub mod csv;
+pub mod listing;
+mod num;
+pub mod plotfile;
+
+pub use csv::CsvWriter;
+pub use listing::{Listing, Peak};
+pub use plotfile::{PlotFile, PlotFileError, PlotWriter, read_plot_file};
 
 use crate::model::Model;
 use crate::state::{Due, State, Summary, Termination};
-use std::io;
+use std::fs;
+use std::io::{self, BufWriter};
+use std::path::{Path, PathBuf};
 
 /// Receives the run as it goes. The solver calls `begin` once, `record` at every
 /// instant some output is due (and at t = 0 with every output due), and `finish`
@@ -12,4 +30,106 @@ pub trait ResultSink {
     fn begin(&mut self, model: &Model, summary: &Summary) -> io::Result<()>;
     fn record(&mut self, state: &State, due: Due) -> io::Result<()>;
     fn finish(&mut self, state: &State, termination: &Termination) -> io::Result<()>;
+}
+
+/// All results of one run in one folder: `<deck_stem>.lst`, `<deck_stem>.hsp`,
+/// `bodies.csv`, `nodes.csv`, `springs.csv`, `energies.csv`.
+pub struct OutputFolder {
+    dir: PathBuf,
+    deck_stem: String,
+    listing: Listing<BufWriter<fs::File>>,
+    csv: CsvWriter<BufWriter<fs::File>>,
+    plot: PlotWriter<BufWriter<fs::File>>,
+}
+
+impl OutputFolder {
+    /// Creates `dir` (and its parents) if needed and the six files in it,
+    /// truncating files of an earlier run.
+    pub fn create(dir: &Path, deck_stem: &str) -> io::Result<Self> {
+        fs::create_dir_all(dir)
+            .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", dir.display())))?;
+        Ok(OutputFolder {
+            dir: dir.to_path_buf(),
+            deck_stem: deck_stem.to_string(),
+            listing: Listing::create(&dir.join(format!("{deck_stem}.lst")))?,
+            csv: CsvWriter::create(dir)?,
+            plot: PlotWriter::create(&dir.join(format!("{deck_stem}.hsp")))?,
+        })
+    }
+
+    pub fn dir(&self) -> &Path {
+        &self.dir
+    }
+
+    pub fn listing_path(&self) -> PathBuf {
+        self.dir.join(format!("{}.lst", self.deck_stem))
+    }
+
+    pub fn plot_path(&self) -> PathBuf {
+        self.dir.join(format!("{}.hsp", self.deck_stem))
+    }
+
+    /// The listing writer, e.g. for its peak values.
+    pub fn listing(&self) -> &Listing<BufWriter<fs::File>> {
+        &self.listing
+    }
+}
+
+/// Runs all three, even after one fails, and returns the first error: a full disk
+/// under one file must not cost the others their data.
+fn all(results: [io::Result<()>; 3]) -> io::Result<()> {
+    results.into_iter().collect()
+}
+
+impl ResultSink for OutputFolder {
+    fn begin(&mut self, model: &Model, summary: &Summary) -> io::Result<()> {
+        all([
+            self.listing.begin(model, summary),
+            self.csv.begin(model, summary),
+            self.plot.begin(model, summary),
+        ])
+    }
+
+    fn record(&mut self, state: &State, due: Due) -> io::Result<()> {
+        all([
+            self.listing.record(state, due),
+            self.csv.record(state, due),
+            self.plot.record(state, due),
+        ])
+    }
+
+    fn finish(&mut self, state: &State, termination: &Termination) -> io::Result<()> {
+        all([
+            self.listing.finish(state, termination),
+            self.csv.finish(state, termination),
+            self.plot.finish(state, termination),
+        ])
+    }
+}
+
+pub(crate) fn not_begun() -> io::Error {
+    io::Error::other("result writer used before begin()")
+}
+
+/// A state must describe the model the writer was begun with.
+pub(crate) fn check_state(
+    state: &State,
+    bodies: usize,
+    nodes: usize,
+    springs: usize,
+) -> io::Result<()> {
+    if state.bodies.len() != bodies || state.nodes.len() != nodes || state.springs.len() != springs
+    {
+        return Err(io::Error::new(
+            io::ErrorKind::InvalidInput,
+            format!(
+                "state at t = {} has {} bodies, {} nodes, {} springs; the model has {bodies}, {nodes}, {springs}",
+                state.time,
+                state.bodies.len(),
+                state.nodes.len(),
+                state.springs.len()
+            ),
+        ));
+    }
+    Ok(())
 }
