@@ -109,11 +109,25 @@ const RULE: &str =
 const ID_W: usize = 10;
 const COL_W: usize = 13;
 
+/// Column titles of the listing's state tables where the channel name is too wide
+/// for a 13-character column.
+fn short(name: &str) -> &str {
+    match name {
+        "damping_force" => "damp force",
+        "external_work" => "ext work",
+        "reaction_work" => "reac work",
+        "balance_error" => "bal error",
+        "relative_error" => "rel error",
+        n => n,
+    }
+}
+
 /// Two header lines: names, then `[unit]`, right-aligned in 13-character columns.
 fn table_header(first: &str, cols: &[(&str, Dim)], labels: &UnitLabels) -> String {
     let mut s = String::new();
     let _ = write!(s, "{first:>ID_W$}");
     for (name, _) in cols {
+        let name = short(name);
         let _ = write!(s, "{name:>COL_W$}");
     }
     s.push('\n');
@@ -303,9 +317,10 @@ impl<W: Write> Listing<W> {
                 Sci(i[(0, 0)]),
                 Sci(i[(1, 1)]),
                 Sci(i[(2, 2)]),
-                Sci(-i[(0, 1)]),
-                Sci(-i[(1, 2)]),
-                Sci(-i[(0, 2)])
+                // 0 - x, not -x: a zero product of inertia prints as +0.
+                Sci(0.0 - i[(0, 1)]),
+                Sci(0.0 - i[(1, 2)]),
+                Sci(0.0 - i[(0, 2)])
             )?;
         }
         writeln!(w)?;

@@ -35,7 +35,8 @@ impl Write for StackBuf {
 }
 
 /// `Sci(x)` displays `x` as `-1.23456E-02` (5 decimals unless the format gives a
-/// precision), right-aligned in the format's width (default 13).
+/// precision), right-aligned in the format's width (default 13), always with at
+/// least one leading space so adjacent columns never run together.
 #[derive(Debug, Clone, Copy)]
 pub struct Sci(pub f64);
 
@@ -52,6 +53,7 @@ impl fmt::Display for Sci {
             } else {
                 "-Inf"
             };
+            let width = width.max(s.len() + 1);
             return write!(f, "{s:>width$}");
         }
         let mut b = StackBuf::new();
@@ -63,7 +65,8 @@ impl fmt::Display for Sci {
         let e = exp.unsigned_abs();
         let exp_digits = if e >= 100 { 3 } else { 2 };
         let len = mant.len() + 2 + exp_digits;
-        for _ in len..width {
+        // Non-finite values are handled above; here `len` counts every character.
+        for _ in len..width.max(len + 1) {
             f.write_char(' ')?;
         }
         write!(f, "{mant}E{sign}{e:0exp_digits$}")
@@ -80,5 +83,8 @@ mod tests {
         assert_eq!(format!("{}", Sci(-1.0)), " -1.00000E+00");
         assert_eq!(format!("{:10.2}", Sci(1.5e300)), " 1.50E+300");
         assert_eq!(format!("{:6}", Sci(f64::NAN)), "   NaN");
+        // A field too narrow still gets one separating space.
+        assert_eq!(format!("{}", Sci(-2e-300)), " -2.00000E-300");
+        assert_eq!(format!("{:2}", Sci(f64::NEG_INFINITY)), " -Inf");
     }
 }
