@@ -74,7 +74,7 @@ impl SpringGroup {
     }
 
     /// Force of spring `i` from the current point positions and velocities.
-    #[inline]
+    #[inline(always)]
     pub fn evaluate(&self, i: usize, pos: &[Vec3], vel: &[Vec3], curves: &[Curve]) -> SpringOut {
         let [a, b] = self.ends[i];
         let (a, b) = (a as usize, b as usize);

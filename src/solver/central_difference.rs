@@ -9,9 +9,10 @@
 //!
 //! Everything is allocated in `new`; `step` allocates nothing.
 
+use super::kernels::{cross, mul, mul_transpose};
 use super::dof::{Constrained, DofMode, dof_modes};
 use super::points::PointSet;
-use super::rotation::{free_rotation, rotate_world, rotation_matrix};
+use super::rotation::{free_rotations, rotate_world, rotation_matrix};
 use crate::elements::spring::{SpringGroup, SpringOut};
 use crate::model::{Mat3, Model, Vec3};
 use crate::state::{BodyState, Energies, NodeState, State};
@@ -51,6 +52,8 @@ pub struct CentralDifference<'m> {
     modes: Vec<[DofMode; 6]>,
     trans_free: Vec<bool>,
     rot_free: Vec<bool>,
+    /// Bodies whose three rotations are free (they rotate by the splitting).
+    free_rotating: Vec<u32>,
     pub points: PointSet,
     pub springs: SpringGroup,
     pub spring_out: Vec<SpringOut>,
@@ -105,10 +108,8 @@ impl<'m> CentralDifference<'m> {
             .iter()
             .map(|m| m[..3].iter().all(DofMode::is_free))
             .collect();
-        let rot_free = modes
-            .iter()
-            .map(|m| m[3..].iter().all(DofMode::is_free))
-            .collect();
+        let rot_free: Vec<bool> = modes.iter().map(|m| m[3..].iter().all(DofMode::is_free)).collect();
+        let free_rotating = (0..nb as u32).filter(|&b| rot_free[b as usize]).collect();
 
         // Springs of each point, in spring order: the parallel gather sums in the same
         // order as the serial scatter, so both give the same bits.
@@ -168,6 +169,7 @@ impl<'m> CentralDifference<'m> {
             modes,
             trans_free,
             rot_free,
+            free_rotating,
             spring_out: vec![SpringOut::default(); springs.len()],
             points,
             springs,
@@ -262,31 +264,26 @@ impl<'m> CentralDifference<'m> {
                 }
             }
             if self.rot_free[b] {
-                let m_body = self.rot[b].transpose() * self.moment[b];
+                let m_body = mul_transpose(&self.rot[b], &self.moment[b]);
                 self.l_body[b] += h * m_body;
-                free_rotation(
-                    &mut self.q[b],
-                    &mut self.l_body[b],
-                    &self.inv_inertia[b],
-                    dt,
-                );
-                self.rot[b] = rotation_matrix(&self.q[b]);
-                let l_pred = self.l_body[b] + h * (self.rot[b].transpose() * self.moment[b]);
-                self.omega_pred[b] = self.rot[b] * self.inv_inertia[b].component_mul(&l_pred);
             } else {
                 for d in 0..3 {
                     let c = self.constrained(b, d + 3);
                     let wh = c.half_step_velocity(t, self.omega[b][d], self.alpha[b][d]);
                     self.omega[b][d] = wh;
-                    self.omega_pred[b][d] = if c.mode.is_free() {
-                        wh + h * self.alpha[b][d]
-                    } else {
-                        c.velocity_acceleration(t1, wh).0
-                    };
+                    self.omega_pred[b][d] =
+                        if c.mode.is_free() { wh + h * self.alpha[b][d] } else { c.velocity_acceleration(t1, wh).0 };
                 }
                 rotate_world(&mut self.q[b], &(dt * self.omega[b]));
                 self.rot[b] = rotation_matrix(&self.q[b]);
             }
+        }
+        free_rotations(&self.free_rotating, &mut self.q, &mut self.l_body, &self.inv_inertia, dt);
+        for &b in &self.free_rotating {
+            let b = b as usize;
+            self.rot[b] = rotation_matrix(&self.q[b]);
+            let l_pred = self.l_body[b] + h * mul_transpose(&self.rot[b], &self.moment[b]);
+            self.omega_pred[b] = mul(&self.rot[b], &self.inv_inertia[b].component_mul(&l_pred));
         }
         self.step += 1;
         self.evaluate(t1, false);
@@ -305,9 +302,9 @@ impl<'m> CentralDifference<'m> {
             self.translational_acceleration(b, t, first);
             if self.rot_free[b] {
                 if !first {
-                    self.l_body[b] += h * (self.rot[b].transpose() * self.moment[b]);
+                    self.l_body[b] += h * mul_transpose(&self.rot[b], &self.moment[b]);
                 }
-                self.omega[b] = self.rot[b] * self.inv_inertia[b].component_mul(&self.l_body[b]);
+                self.omega[b] = mul(&self.rot[b], &self.inv_inertia[b].component_mul(&self.l_body[b]));
                 self.reaction_moment[b] = Vec3::zeros();
             } else {
                 self.constrained_rotation(b, t, first);
@@ -334,28 +331,21 @@ impl<'m> CentralDifference<'m> {
     fn point_kinematics(&mut self) {
         let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
         let pts = &mut self.points;
-        let kin = |(body, offset): (&u32, &Vec3)| {
-            let b = *body as usize;
-            let r = rot[b] * offset;
-            (x[b] + r, v[b] + w[b].cross(&r))
-        };
         if self.parallel {
-            (
-                pts.body.par_iter(),
-                pts.offset.par_iter(),
-                pts.pos.par_iter_mut(),
-                pts.vel.par_iter_mut(),
-            )
+            (pts.body.par_iter(), pts.offset.par_iter(), pts.pos.par_iter_mut(), pts.vel.par_iter_mut())
                 .into_par_iter()
-                .for_each(|(b, o, p, vel)| (*p, *vel) = kin((b, o)));
+                .for_each(|(&b, o, p, vel)| {
+                    let b = b as usize;
+                    let r = mul(&rot[b], o);
+                    *p = x[b] + r;
+                    *vel = v[b] + cross(&w[b], &r);
+                });
         } else {
-            for ((b, o), (p, vel)) in pts
-                .body
-                .iter()
-                .zip(&pts.offset)
-                .zip(pts.pos.iter_mut().zip(pts.vel.iter_mut()))
-            {
-                (*p, *vel) = kin((b, o));
+            for i in 0..pts.body.len() {
+                let b = pts.body[i] as usize;
+                let r = mul(&rot[b], &pts.offset[i]);
+                pts.pos[i] = x[b] + r;
+                pts.vel[i] = v[b] + cross(&w[b], &r);
             }
         }
     }
@@ -418,7 +408,7 @@ impl<'m> CentralDifference<'m> {
                 let p = p as usize;
                 let fp = pts.force[p];
                 f += fp;
-                m += (pts.pos[p] - self.x[b]).cross(&fp);
+                m += cross(&(pts.pos[p] - self.x[b]), &fp);
             }
             self.force[b] = f;
             self.moment[b] = m;

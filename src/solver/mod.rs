@@ -2,6 +2,7 @@
 
 pub mod central_difference;
 pub mod dof;
+pub mod kernels;
 pub mod points;
 pub mod rotation;
 pub mod run;

@@ -23,15 +23,12 @@ fn cayley_half_angle(phi: f64) -> (f64, f64) {
     ((1.0 - t * t) * d, 2.0 * t * d)
 }
 
-/// One exact-axis sub-rotation about principal axis `k` over time `h`.
-#[inline]
-fn rotate_about_principal_axis(
-    q: &mut Quaternion<f64>,
-    l: &mut Vec3,
-    inv_inertia: &Vec3,
-    k: usize,
-    h: f64,
-) {
+/// One exact-axis sub-rotation about principal axis `K` over time `h`. (The axis is
+/// a const parameter so every index is known at compile time and the components stay
+/// in registers.)
+#[inline(always)]
+fn rotate_about_principal_axis<const K: usize>(q: &mut Quaternion<f64>, l: &mut Vec3, inv_inertia: &Vec3, h: f64) {
+    let k = K;
     let phi = h * l[k] * inv_inertia[k];
     let (c, s) = cayley_half_angle(phi);
     // The momentum, in body axes, turns by -psi about axis k.
@@ -40,24 +37,48 @@ fn rotate_about_principal_axis(
     let (li, lj) = (l[i], l[j]);
     l[i] = cp * li + sp * lj;
     l[j] = -sp * li + cp * lj;
-    // The body turns by +psi about its own axis k: q <- q (c, s e_k).
-    let mut e = [0.0; 3];
-    e[k] = s;
-    *q *= Quaternion::new(c, e[0], e[1], e[2]);
+    // The body turns by +psi about its own axis k: q <- q (c, s e_k), written out
+    // for a factor with one vector component (8 products instead of 16).
+    let (w, v) = (q.w, Vec3::new(q.i, q.j, q.k));
+    let mut nv = c * v;
+    nv[k] += s * w;
+    // v x (s e_k): components i and j only.
+    nv[i] += s * v[j];
+    nv[j] -= s * v[i];
+    *q = Quaternion::new(c * w - s * v[k], nv[0], nv[1], nv[2]);
 }
 
 /// Free rotation over `dt` of a body with principal inverse inertias `inv_inertia`,
 /// momentum `l` in principal axes and orientation `q` (principal axes to world).
 /// Renormalises `q` (round-off only: every factor is a unit quaternion).
 pub fn free_rotation(q: &mut Quaternion<f64>, l: &mut Vec3, inv_inertia: &Vec3, dt: f64) {
+    free_rotations(&[0], std::slice::from_mut(q), std::slice::from_mut(l), std::slice::from_ref(inv_inertia), dt);
+}
+
+/// `free_rotation` of many bodies at once (`bodies` indexes the slices). Each
+/// sub-rotation is a pass over all bodies: the passes have no dependency from one
+/// body to the next, so the divisions of different bodies overlap in the pipeline
+/// instead of waiting on each other.
+pub fn free_rotations(bodies: &[u32], q: &mut [Quaternion<f64>], l: &mut [Vec3], inv_inertia: &[Vec3], dt: f64) {
+    // The symmetric splitting R1(h/2) R2(h/2) R3(h) R2(h/2) R1(h/2).
     let h = 0.5 * dt;
-    rotate_about_principal_axis(q, l, inv_inertia, 0, h);
-    rotate_about_principal_axis(q, l, inv_inertia, 1, h);
-    rotate_about_principal_axis(q, l, inv_inertia, 2, dt);
-    rotate_about_principal_axis(q, l, inv_inertia, 1, h);
-    rotate_about_principal_axis(q, l, inv_inertia, 0, h);
-    let n = q.norm();
-    *q /= n;
+    pass::<0>(bodies, q, l, inv_inertia, h);
+    pass::<1>(bodies, q, l, inv_inertia, h);
+    pass::<2>(bodies, q, l, inv_inertia, dt);
+    pass::<1>(bodies, q, l, inv_inertia, h);
+    pass::<0>(bodies, q, l, inv_inertia, h);
+    for &b in bodies {
+        let b = b as usize;
+        let n = q[b].norm();
+        q[b] /= n;
+    }
+}
+
+fn pass<const K: usize>(bodies: &[u32], q: &mut [Quaternion<f64>], l: &mut [Vec3], inv_inertia: &[Vec3], h: f64) {
+    for &b in bodies {
+        let b = b as usize;
+        rotate_about_principal_axis::<K>(&mut q[b], &mut l[b], &inv_inertia[b], h);
+    }
 }
 
 /// Rotation matrix of a unit quaternion (no normalisation: the caller keeps q unit).
@@ -120,6 +141,21 @@ mod tests {
         assert_eq!(l, Vec3::new(0.0, 0.0, 0.25));
         let angle = 2.0 * q.k.atan2(q.w);
         assert!((angle - 1.0).abs() < 1e-7, "{angle}");
+    }
+
+    #[test]
+    fn batched_rotations_equal_single_ones_bit_for_bit() {
+        let mut q = vec![Quaternion::identity(); 3];
+        let mut l = vec![Vec3::new(0.3, -1.0, 2.0), Vec3::new(1.0, 1.0, 1.0), Vec3::new(-2.0, 0.1, 0.5)];
+        let inv = vec![Vec3::new(1.0, 0.5, 0.25), Vec3::new(2.0, 3.0, 1.0), Vec3::new(1.0, 1.0, 1.5)];
+        let (mut q1, mut l1) = (q.clone(), l.clone());
+        free_rotations(&[0, 2], &mut q, &mut l, &inv, 0.01);
+        for b in [0, 2] {
+            free_rotation(&mut q1[b], &mut l1[b], &inv[b], 0.01);
+            assert_eq!(q[b], q1[b]);
+            assert_eq!(l[b], l1[b]);
+        }
+        assert_eq!(l[1], l1[1]);
     }
 
     #[test]
