@@ -1,1 +1,82 @@
 //! The deck reader: card deck text -> validated `Model`, every error located.
+//!
+//! The format is documented in `docs/deck-format.md`. Reading goes in four
+//! passes, one module each: `card` splits lines into cards and card groups
+//! (lexical checks: tabs, column 80, non-ASCII), `number` reads FORTRAN
+//! numbers, `groups` reads every card group's fields, `check` resolves ids
+//! across groups and builds the `Model`. Every problem becomes a
+//! [`Diagnostic`]; reading never stops at the first one and never panics.
+
+mod card;
+mod check;
+mod diagnostic;
+mod groups;
+pub mod number;
+
+pub use card::{KEYWORDS, RESERVED};
+pub use diagnostic::{CODES, DeckErrors, Diagnostic, Severity, remedy};
+
+use crate::model::Model;
+use diagnostic::{Loc, Sink};
+use std::path::Path;
+
+/// A model read without error, and the warnings the deck gave.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Loaded {
+    pub model: Model,
+    pub warnings: Vec<Diagnostic>,
+}
+
+/// Reads a deck file. An unreadable file is reported as diagnostic E001.
+pub fn read_file(path: &Path) -> Result<Loaded, DeckErrors> {
+    let name = path.display().to_string();
+    match std::fs::read(path) {
+        Ok(bytes) => read_bytes(&bytes, &name),
+        Err(e) => {
+            let mut sink = Sink::new(&name);
+            sink.error(
+                "E001",
+                &Loc {
+                    line: 0,
+                    column: 0,
+                    width: 0,
+                    group: "",
+                    field: "",
+                    card_text: String::new(),
+                },
+                format!("cannot read the deck file: {e}"),
+                "a readable deck file",
+            );
+            Err(DeckErrors {
+                errors: sink.errors,
+                warnings: sink.warnings,
+            })
+        }
+    }
+}
+
+/// Reads deck text; `file_name` is used in messages and as `Model::source`.
+pub fn read_str(text: &str, file_name: &str) -> Result<Loaded, DeckErrors> {
+    read_bytes(text.as_bytes(), file_name)
+}
+
+/// Reads raw deck bytes (non-UTF-8 bytes are diagnosed, not fatal).
+pub fn read_bytes(bytes: &[u8], file_name: &str) -> Result<Loaded, DeckErrors> {
+    let mut sink = Sink::new(file_name);
+    let sections = card::sections(bytes, &mut sink);
+    let raw = groups::parse(&sections, &mut sink);
+    let model = check::build(raw, file_name, &mut sink);
+    let by_place = |v: &mut Vec<Diagnostic>| v.sort_by_key(|d| (d.line, d.column));
+    by_place(&mut sink.errors);
+    by_place(&mut sink.warnings);
+    match model {
+        Some(model) if sink.errors.is_empty() => Ok(Loaded {
+            model,
+            warnings: sink.warnings,
+        }),
+        _ => Err(DeckErrors {
+            errors: sink.errors,
+            warnings: sink.warnings,
+        }),
+    }
+}

@@ -1,0 +1,565 @@
+//! Cross-checks between groups and the building of the validated `Model`.
+
+use super::diagnostic::{Loc, Sink};
+use super::groups::{OutKind, Raw, RawFunction};
+use crate::model::{
+    AppliedLoad, Body, Curve, DOF_NAMES, Extrapolation, Model, MotionKind, NodeRef, OutputRequests,
+    PlotRequest, PrescribedMotion, SecondaryNode, Solution, Spring, SpringAction, SpringLaw,
+    TimeFunction, Vec3,
+};
+use std::collections::HashMap;
+
+fn deck_loc(raw: &Raw, group: &'static str) -> Loc {
+    let mut l = raw.first_card.clone().unwrap_or(Loc {
+        line: 1,
+        column: 1,
+        width: 1,
+        group: "",
+        field: "",
+        card_text: String::new(),
+    });
+    l.group = group;
+    l
+}
+
+/// Runs every cross-check; returns the model when no error was found anywhere.
+pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
+    if raw.control.is_none() {
+        sink.error(
+            "E115",
+            &deck_loc(&raw, "*CONTROL"),
+            "the deck has no *CONTROL group (end time and time step)",
+            "a *CONTROL group with the end time TEND",
+        );
+    }
+    if raw.title.is_none() {
+        sink.warn(
+            "W303",
+            &deck_loc(&raw, "*TITLE"),
+            "the deck has no *TITLE group; the title is left empty",
+            "*TITLE and a title card",
+        );
+    }
+
+    // Nodes: one id space for primary and secondary nodes.
+    let mut nodes: HashMap<u32, (NodeRef, usize)> = HashMap::new();
+    for (i, p) in raw.primaries.iter().enumerate() {
+        if let Some(id) = p.id {
+            if let Some(&(_, line)) = nodes.get(&id) {
+                sink.error(
+                    "E201",
+                    &p.id_loc,
+                    format!("node id {id} is already defined on line {line}"),
+                    "an id no other node has",
+                );
+            } else {
+                nodes.insert(id, (NodeRef::Primary(i), p.id_loc.line));
+            }
+        }
+    }
+    let mut sec_body: Vec<Option<usize>> = Vec::new();
+    for (i, s) in raw.secondaries.iter().enumerate() {
+        if let Some(id) = s.id {
+            if let Some(&(_, line)) = nodes.get(&id) {
+                sink.error(
+                    "E201",
+                    &s.id_loc,
+                    format!("node id {id} is already defined on line {line}"),
+                    "an id no other node has",
+                );
+            } else {
+                nodes.insert(id, (NodeRef::Secondary(i), s.id_loc.line));
+            }
+        }
+        let body = match s.parent {
+            None => None,
+            Some(pid) => match nodes.get(&pid).map(|n| n.0) {
+                Some(NodeRef::Primary(b)) => Some(b),
+                Some(NodeRef::Secondary(_)) => {
+                    sink.error("E205", &s.parent_loc, format!("node {pid} is a secondary node; a secondary node must sit on a primary node"), "the id of a *PRIMARY NODE");
+                    None
+                }
+                None => {
+                    // A primary node defined later in the deck is fine.
+                    match raw.primaries.iter().position(|p| p.id == Some(pid)) {
+                        Some(b) => Some(b),
+                        None => {
+                            sink.error("E218", &s.parent_loc, format!("secondary node {} sits on primary node {pid}, which is not defined", s.id.map(|x| x.to_string()).unwrap_or("?".into())), "the id of a *PRIMARY NODE");
+                            None
+                        }
+                    }
+                }
+            },
+        };
+        sec_body.push(body);
+    }
+    let node_pos = |n: NodeRef| -> Vec3 {
+        match n {
+            NodeRef::Primary(b) => raw.primaries[b].position,
+            NodeRef::Secondary(s) => raw.secondaries[s].position,
+        }
+    };
+    let node_body = |n: NodeRef| -> Option<usize> {
+        match n {
+            NodeRef::Primary(b) => Some(b),
+            NodeRef::Secondary(s) => sec_body[s],
+        }
+    };
+
+    // Curves.
+    let mut curves: HashMap<u32, usize> = HashMap::new();
+    for (i, c) in raw.curves.iter().enumerate() {
+        if let Some(id) = c.id {
+            if let Some(&j) = curves.get(&id) {
+                sink.error(
+                    "E202",
+                    &c.id_loc,
+                    format!(
+                        "curve id {id} is already defined on line {}",
+                        raw.curves[j].id_loc.line
+                    ),
+                    "an id no other curve has",
+                );
+            } else {
+                curves.insert(id, i);
+            }
+        }
+        if c.complete {
+            for k in 1..c.x.len() {
+                if c.x[k] <= c.x[k - 1] {
+                    sink.error(
+                        "E210",
+                        &c.x_locs[k],
+                        format!(
+                            "point {} has abscissa {} after {} (point {}): abscissae must increase",
+                            k + 1,
+                            c.x[k],
+                            c.x[k - 1],
+                            k
+                        ),
+                        format!("an abscissa > {}", c.x[k - 1]),
+                    );
+                    break;
+                }
+            }
+        }
+    }
+    let mut used = vec![false; raw.curves.len()];
+    let mut curve_ref = |id: Option<u32>, loc: &Loc, sink: &mut Sink| -> Option<usize> {
+        let id = id?;
+        match curves.get(&id) {
+            Some(&i) => {
+                used[i] = true;
+                Some(i)
+            }
+            None => {
+                sink.error(
+                    "E212",
+                    loc,
+                    format!("curve {id} is not defined"),
+                    "the id of a *CURVE",
+                );
+                None
+            }
+        }
+    };
+    let lookup = |id: Option<u32>, loc: &Loc, sink: &mut Sink| -> Option<NodeRef> {
+        let id = id?;
+        match nodes.get(&id) {
+            Some(n) => Some(n.0),
+            None => {
+                sink.error(
+                    "E204",
+                    loc,
+                    format!("node {id} is not defined"),
+                    "the id of a *PRIMARY NODE or *SECONDARY NODE",
+                );
+                None
+            }
+        }
+    };
+    let primary = |id: Option<u32>, loc: &Loc, sink: &mut Sink| -> Option<usize> {
+        match lookup(id, loc, sink)? {
+            NodeRef::Primary(b) => Some(b),
+            NodeRef::Secondary(_) => {
+                sink.error(
+                    "E205",
+                    loc,
+                    format!(
+                        "node {} is a secondary node; a primary node is required here",
+                        id.unwrap_or(0)
+                    ),
+                    "the id of a *PRIMARY NODE",
+                );
+                None
+            }
+        }
+    };
+
+    // Springs.
+    let mut spring_ids: HashMap<u32, usize> = HashMap::new();
+    let mut springs = Vec::new();
+    for (i, s) in raw.springs.iter().enumerate() {
+        if let Some(id) = s.id {
+            if let Some(&j) = spring_ids.get(&id) {
+                sink.error(
+                    "E203",
+                    &s.id_loc,
+                    format!(
+                        "spring id {id} is already defined on line {}",
+                        raw.springs[j].id_loc.line
+                    ),
+                    "an id no other spring has",
+                );
+            } else {
+                spring_ids.insert(id, i);
+            }
+        }
+        let a = lookup(s.nodes[0], &s.node_locs[0], sink);
+        let b = lookup(s.nodes[1], &s.node_locs[1], sink);
+        let curve = curve_ref(s.curve, &s.curve_loc, sink);
+        let (Some(a), Some(b)) = (a, b) else { continue };
+        if a == b {
+            sink.error(
+                "E206",
+                &s.node_locs[1],
+                format!("spring joins node {} to itself", s.nodes[0].unwrap_or(0)),
+                "a second node different from N1",
+            );
+            continue;
+        }
+        if let (Some(ba), Some(bb)) = (node_body(a), node_body(b))
+            && ba == bb
+        {
+            sink.warn("W301", &s.node_locs[1], format!("nodes {} and {} are on the same body (primary node {}): the spring never deforms", s.nodes[0].unwrap_or(0), s.nodes[1].unwrap_or(0), raw.primaries[ba].id.unwrap_or(0)), "nodes of two different bodies");
+        }
+        let d = (node_pos(b) - node_pos(a)).norm();
+        let free_length = match s.free_length {
+            Some(Some(l)) => l,
+            Some(None) => {
+                if d == 0.0 {
+                    sink.error(
+                        "E207",
+                        &s.free_length_loc,
+                        format!(
+                            "nodes {} and {} coincide and L0 is blank: the spring has no direction",
+                            s.nodes[0].unwrap_or(0),
+                            s.nodes[1].unwrap_or(0)
+                        ),
+                        "nodes at distinct positions",
+                    );
+                }
+                d
+            }
+            None => 0.0,
+        };
+        let law = match curve {
+            Some(c) => SpringLaw::Tabulated {
+                curve: c,
+                scale: s.scale,
+            },
+            None => SpringLaw::Linear {
+                stiffness: s.stiffness,
+            },
+        };
+        springs.push(Spring {
+            id: s.id.unwrap_or(0),
+            nodes: [a, b],
+            law,
+            action: match s.action {
+                1 => SpringAction::TensionOnly,
+                2 => SpringAction::CompressionOnly,
+                _ => SpringAction::Both,
+            },
+            damping: s.damping,
+            free_length,
+            slack: if s.action == 1 { s.slack } else { 0.0 },
+        });
+    }
+
+    let g_unit = raw.control.as_ref().map(|c| c.g_unit).unwrap_or(9.80665);
+    let mut tf = |f: &RawFunction, sink: &mut Sink| -> Option<TimeFunction> {
+        let c = curve_ref(f.curve, &f.curve_loc, sink)?;
+        Some(TimeFunction {
+            curve: c,
+            value_scale: if f.in_g {
+                f.value_scale * g_unit
+            } else {
+                f.value_scale
+            },
+            time_scale: f.time_scale,
+            time_start: f.time_start,
+        })
+    };
+
+    // Prescribed motion.
+    let mut prescribed: Vec<PrescribedMotion> = Vec::new();
+    let mut taken: HashMap<(usize, usize), usize> = HashMap::new();
+    for m in &raw.motions {
+        let body = primary(m.node, &m.node_loc, sink);
+        let function = tf(&m.function, sink);
+        let (Some(b), Some(dof), Some(function)) = (body, m.dof, function) else {
+            continue;
+        };
+        if raw.primaries[b].fixed[dof] {
+            sink.error(
+                "E213",
+                &m.dof_loc,
+                format!(
+                    "DOF {} of node {} is fixed (FIXED code on line {}) and prescribed",
+                    DOF_NAMES[dof],
+                    m.node.unwrap_or(0),
+                    raw.primaries[b].fixed_loc.line
+                ),
+                "a free DOF, or remove the fixed flag",
+            );
+            continue;
+        }
+        if let Some(&line) = taken.get(&(b, dof)) {
+            sink.error(
+                "E214",
+                &m.dof_loc,
+                format!(
+                    "DOF {} of node {} is already prescribed on line {line}",
+                    DOF_NAMES[dof],
+                    m.node.unwrap_or(0)
+                ),
+                "one prescribed motion per DOF",
+            );
+            continue;
+        }
+        taken.insert((b, dof), m.dof_loc.line);
+        prescribed.push(PrescribedMotion {
+            body: b,
+            dof,
+            kind: match m.kind {
+                2 => MotionKind::Velocity,
+                3 => MotionKind::Displacement,
+                _ => MotionKind::Acceleration,
+            },
+            function,
+        });
+    }
+
+    // Initial velocities.
+    let mut velocity: Vec<Option<[f64; 6]>> = vec![None; raw.primaries.len()];
+    let mut vel_line: HashMap<usize, usize> = HashMap::new();
+    for v in &raw.velocities {
+        let Some(b) = primary(v.node, &v.node_loc, sink) else {
+            continue;
+        };
+        if let Some(line) = vel_line.get(&b) {
+            sink.error(
+                "E216",
+                &v.node_loc,
+                format!(
+                    "node {} already has an initial velocity on line {line}",
+                    v.node.unwrap_or(0)
+                ),
+                "one *INITIAL VELOCITY card per node",
+            );
+            continue;
+        }
+        vel_line.insert(b, v.node_loc.line);
+        for (k, name) in DOF_NAMES.iter().enumerate() {
+            if v.v[k] != 0.0 && raw.primaries[b].fixed[k] {
+                sink.warn(
+                    "W309",
+                    &v.v_locs[k],
+                    format!(
+                        "DOF {} of node {} is fixed: its initial velocity {} is ignored",
+                        name,
+                        v.node.unwrap_or(0),
+                        v.v[k]
+                    ),
+                    "blank or 0 on a fixed DOF",
+                );
+            }
+        }
+        let mut w = v.v;
+        for (wk, &fixed) in w.iter_mut().zip(&raw.primaries[b].fixed) {
+            if fixed {
+                *wk = 0.0;
+            }
+        }
+        velocity[b] = Some(w);
+    }
+
+    // Loads.
+    let mut loads = Vec::new();
+    for l in &raw.loads {
+        let node = lookup(l.node, &l.node_loc, sink);
+        let function = tf(&l.function, sink);
+        if let (Some(node), Some(dof), Some(function)) = (node, l.dof, function) {
+            loads.push(AppliedLoad {
+                node,
+                dof,
+                function,
+            });
+        }
+    }
+
+    // Output requests.
+    let mut outputs = OutputRequests::default();
+    for o in &raw.outputs {
+        let list = match o.kind {
+            OutKind::Body => outputs.bodies.get_or_insert_with(Vec::new),
+            OutKind::Node => outputs.secondary_nodes.get_or_insert_with(Vec::new),
+            OutKind::Spring => outputs.springs.get_or_insert_with(Vec::new),
+        };
+        for (id, loc) in &o.ids {
+            let idx = match o.kind {
+                OutKind::Spring => match spring_ids.get(id) {
+                    Some(&i) => Some(i),
+                    None => {
+                        sink.error(
+                            "E204",
+                            loc,
+                            format!("spring {id} is not defined"),
+                            "the id of a *SPRING",
+                        );
+                        None
+                    }
+                },
+                OutKind::Body => primary(Some(*id), loc, sink),
+                OutKind::Node => {
+                    match lookup(Some(*id), loc, sink) {
+                        Some(NodeRef::Secondary(s)) => Some(s),
+                        Some(NodeRef::Primary(_)) => {
+                            sink.error("E219", loc, format!("node {id} is a primary node; NODE lists secondary nodes (use BODY)"), "the id of a *SECONDARY NODE");
+                            None
+                        }
+                        None => None,
+                    }
+                }
+            };
+            if let Some(i) = idx
+                && !list.contains(&i)
+            {
+                list.push(i);
+            }
+        }
+    }
+
+    // Mass and inertia, now that constraints are known.
+    let constrained =
+        |b: usize, dof: usize| raw.primaries[b].fixed[dof] || taken.contains_key(&(b, dof));
+    for (b, p) in raw.primaries.iter().enumerate() {
+        let trans_free = (0..3).any(|d| !constrained(b, d));
+        let rot_free = (3..6).any(|d| !constrained(b, d));
+        if let Some(m) = p.mass
+            && (m < 0.0 || (m == 0.0 && trans_free))
+        {
+            sink.error(
+                "E208",
+                &p.mass_loc,
+                format!(
+                    "node {} has mass {m}{}",
+                    p.id.unwrap_or(0),
+                    if m < 0.0 {
+                        ""
+                    } else {
+                        " and free translations"
+                    }
+                ),
+                if m < 0.0 {
+                    "a mass >= 0"
+                } else {
+                    "a mass > 0 (0 only when X, Y and Z are all fixed or prescribed)"
+                },
+            );
+        }
+        if let Some(i) = p.inertia
+            && rot_free
+            && i.cholesky().is_none()
+        {
+            sink.error("E209", &p.inertia_loc, format!("node {} has an inertia tensor that is not positive definite, and free rotations", p.id.unwrap_or(0)), "a symmetric positive definite tensor (0 only when RX, RY and RZ are all fixed or prescribed)");
+        }
+    }
+
+    for (i, c) in raw.curves.iter().enumerate() {
+        if !used[i] {
+            sink.warn(
+                "W302",
+                &c.id_loc,
+                format!("curve {} is never used", c.id.unwrap_or(0)),
+                "a reference from a spring, prescribed motion or load",
+            );
+        }
+    }
+
+    if !sink.errors.is_empty() {
+        return None;
+    }
+    let ctl = raw.control?;
+    let end = ctl.end_time?;
+    let bodies = raw
+        .primaries
+        .iter()
+        .enumerate()
+        .map(|(b, p)| {
+            let v = velocity[b].unwrap_or([0.0; 6]);
+            Body {
+                id: p.id.unwrap_or(0),
+                position: p.position,
+                mass: p.mass.unwrap_or(0.0),
+                inertia: p.inertia.unwrap_or_default(),
+                fixed: p.fixed,
+                velocity: Vec3::new(v[0], v[1], v[2]),
+                angular_velocity: Vec3::new(v[3], v[4], v[5]),
+            }
+        })
+        .collect();
+    let secondary_nodes = raw
+        .secondaries
+        .iter()
+        .zip(&sec_body)
+        .map(|(s, b)| SecondaryNode {
+            id: s.id.unwrap_or(0),
+            body: b.unwrap_or(0),
+            position: s.position,
+        })
+        .collect();
+    let curves = raw
+        .curves
+        .into_iter()
+        .map(|c| Curve {
+            id: c.id.unwrap_or(0),
+            x: c.x,
+            y: c.y,
+            extrapolation: if c.linear {
+                Extrapolation::Linear
+            } else {
+                Extrapolation::Hold
+            },
+        })
+        .collect();
+    Some(Model {
+        source: source.to_string(),
+        title: raw.title.unwrap_or_default(),
+        units: raw.units.unwrap_or_default(),
+        solution: Solution {
+            dt: ctl.dt,
+            dt_fraction: ctl.dt_fraction,
+            end_time: end,
+            print_interval: ctl.print.unwrap_or(end / 20.0),
+            output_interval: ctl.output.unwrap_or(end / 1000.0),
+            plot_interval: ctl.plot.unwrap_or(end / 50.0),
+            gravity: ctl.gravity,
+            g_unit: ctl.g_unit,
+            parallel_threshold: ctl.parallel_threshold,
+        },
+        bodies,
+        secondary_nodes,
+        curves,
+        springs,
+        prescribed,
+        loads,
+        outputs,
+        plots: raw
+            .plots
+            .into_iter()
+            .map(|(channel, title)| PlotRequest { channel, title })
+            .collect(),
+    })
+}

@@ -1,0 +1,410 @@
+//! Diagnostics: one located message per problem in a deck, rendered like rustc.
+
+use std::fmt;
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Severity {
+    Error,
+    Warning,
+}
+
+/// One problem found in a deck, located to the column.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Diagnostic {
+    /// Stable id, e.g. "E101"; see [`CODES`] and docs/deck-format.md.
+    pub id: &'static str,
+    pub severity: Severity,
+    pub file: String,
+    /// 1-based line of the card (0 only when the file could not be read).
+    pub line: usize,
+    /// 1-based column of the first character the message is about.
+    pub column: usize,
+    /// Number of columns the caret line underlines (at least 1).
+    pub width: usize,
+    /// Card group, e.g. "*SPRING" (empty for a card outside any group).
+    pub group: String,
+    /// Field name, e.g. "K" (empty when the message is about a whole card).
+    pub field: String,
+    pub message: String,
+    /// What would be accepted there.
+    pub expected: String,
+    /// The card line as read (tabs shown as blanks).
+    pub card_text: String,
+}
+
+/// Every diagnostic id with its one-line meaning and remedy. docs/deck-format.md
+/// carries the same table.
+pub const CODES: &[(&str, &str, &str)] = &[
+    (
+        "E001",
+        "deck file cannot be read",
+        "check the path and the file's permissions",
+    ),
+    (
+        "E101",
+        "bad real number",
+        "write a number such as 1.5, -2., .5, 1.5E-3, 1.5D-3 or 1.5-3, with no blank inside",
+    ),
+    (
+        "E102",
+        "bad integer",
+        "write digits only, with an optional sign; no decimal point or exponent",
+    ),
+    (
+        "E103",
+        "value runs across a field boundary",
+        "keep each value inside its 10 columns, or write the card in free format with commas",
+    ),
+    (
+        "E104",
+        "text past column 80",
+        "cards end at column 80: move the text to a comment card or shorten it",
+    ),
+    (
+        "E105",
+        "tab character in a card",
+        "replace tabs by blanks: columns are counted one character each",
+    ),
+    (
+        "E106",
+        "non-ASCII character in a data field",
+        "data fields hold ASCII digits, signs, '.', E/D and blanks only",
+    ),
+    (
+        "E107",
+        "non-UTF-8 byte in a data field",
+        "save the deck as ASCII or UTF-8 and retype the field",
+    ),
+    (
+        "E108",
+        "unknown header keyword",
+        "use one of the keywords listed in docs/deck-format.md",
+    ),
+    (
+        "E109",
+        "card group not supported yet",
+        "remove the group: it is reserved for a later version",
+    ),
+    (
+        "E110",
+        "data card before any header card",
+        "put a header card such as *CONTROL before the data, or make the card a comment with '$'",
+    ),
+    (
+        "E111",
+        "header card not starting in column 1",
+        "move the '*' to column 1",
+    ),
+    ("E112", "missing required field", "fill in the field"),
+    (
+        "E113",
+        "value out of range",
+        "give a value in the accepted range",
+    ),
+    ("E114", "missing card", "add the card the group requires"),
+    (
+        "E115",
+        "missing *CONTROL group",
+        "add a *CONTROL group with at least the end time",
+    ),
+    (
+        "E116",
+        "missing title card",
+        "put the title text on the card after *TITLE",
+    ),
+    (
+        "E117",
+        "extra card in a group",
+        "remove the card, or open the group it belongs to with its header",
+    ),
+    ("E118", "group given twice", "merge the two groups into one"),
+    (
+        "E119",
+        "bad fixed-DOF code",
+        "write six digits 0 or 1 (X Y Z RX RY RZ), e.g. 110111, or leave the field blank",
+    ),
+    (
+        "E120",
+        "text after the last field of the card",
+        "remove it, or check the card layout",
+    ),
+    (
+        "E201",
+        "duplicate node id",
+        "give every primary and secondary node its own id",
+    ),
+    ("E202", "duplicate curve id", "give every curve its own id"),
+    (
+        "E203",
+        "duplicate spring id",
+        "give every spring its own id",
+    ),
+    (
+        "E204",
+        "unknown node or spring id",
+        "define the node (or spring) or correct the id",
+    ),
+    (
+        "E205",
+        "a primary node is required here",
+        "give the id of a *PRIMARY NODE",
+    ),
+    (
+        "E206",
+        "spring joins a node to itself",
+        "connect two different nodes",
+    ),
+    (
+        "E207",
+        "spring of zero initial length with blank free length",
+        "move a node, or give the free length (it must then not be zero)",
+    ),
+    (
+        "E208",
+        "zero or negative mass on a body with free translations",
+        "give a positive mass, or fix or prescribe all three translations",
+    ),
+    (
+        "E209",
+        "inertia tensor not positive definite on a body with free rotations",
+        "give a positive definite tensor, or fix or prescribe all three rotations",
+    ),
+    (
+        "E210",
+        "curve abscissae not strictly increasing",
+        "sort the points by abscissa and remove repeated abscissae",
+    ),
+    (
+        "E211",
+        "curve point count does not match the point cards",
+        "make the count on the definition card equal to the points that follow",
+    ),
+    (
+        "E212",
+        "unknown curve id",
+        "define the curve with *CURVE or correct the id",
+    ),
+    (
+        "E213",
+        "degree of freedom both fixed and prescribed",
+        "remove the fixed flag or the prescribed motion",
+    ),
+    (
+        "E214",
+        "degree of freedom prescribed twice",
+        "keep one prescribed motion per degree of freedom",
+    ),
+    ("E215", "negative stiffness or damping", "give a value >= 0"),
+    (
+        "E216",
+        "initial velocity given twice for a node",
+        "keep one *INITIAL VELOCITY card per node",
+    ),
+    (
+        "E217",
+        "spring has both a stiffness and a curve",
+        "give either K (linear) or LCID (tabulated), not both",
+    ),
+    (
+        "E218",
+        "secondary node on a missing primary node",
+        "define the primary node or correct the id",
+    ),
+    (
+        "E219",
+        "a secondary node is required here",
+        "give the id of a *SECONDARY NODE",
+    ),
+    (
+        "W301",
+        "spring between two nodes of the same body",
+        "connect nodes of two different bodies: this spring never deforms",
+    ),
+    (
+        "W302",
+        "curve never used",
+        "remove the curve or refer to it",
+    ),
+    (
+        "W303",
+        "missing *TITLE group",
+        "add *TITLE and a title card",
+    ),
+    (
+        "W304",
+        "cards after *END ignored",
+        "remove them or move *END",
+    ),
+    (
+        "W305",
+        "tab character in a comment card",
+        "replace tabs by blanks",
+    ),
+    (
+        "W306",
+        "non-ASCII character in a comment or text field",
+        "keep decks ASCII for portable listings",
+    ),
+    (
+        "W307",
+        "non-UTF-8 byte in a comment or text field",
+        "save the deck as ASCII or UTF-8",
+    ),
+    (
+        "W308",
+        "slack on a spring that is not tension-only is ignored",
+        "leave SLACK blank, or set ACTION to 1",
+    ),
+    (
+        "W309",
+        "initial velocity on a fixed degree of freedom is ignored",
+        "leave the component blank or free the DOF",
+    ),
+];
+
+/// The remedy text of an id, if the table has one.
+pub fn remedy(id: &str) -> Option<&'static str> {
+    CODES.iter().find(|c| c.0 == id).map(|c| c.2)
+}
+
+impl fmt::Display for Diagnostic {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let kind = match self.severity {
+            Severity::Error => "error",
+            Severity::Warning => "warning",
+        };
+        writeln!(f, "{kind}[{}]: {}", self.id, self.message)?;
+        if self.line == 0 {
+            writeln!(f, "  --> {}", self.file)?;
+        } else {
+            let num = self.line.to_string();
+            let pad = " ".repeat(num.len());
+            writeln!(f, "{pad}--> {}:{}:{}", self.file, self.line, self.column)?;
+            writeln!(f, "{pad} |")?;
+            writeln!(f, "{num} | {}", self.card_text)?;
+            let col = self.column.max(1);
+            writeln!(
+                f,
+                "{pad} | {}{}",
+                " ".repeat(col - 1),
+                "^".repeat(self.width.max(1))
+            )?;
+        }
+        let field = if self.field.is_empty() {
+            String::new()
+        } else {
+            format!(", field {}", self.field)
+        };
+        if !self.group.is_empty() {
+            writeln!(f, "  = card {}{field}", self.group)?;
+        }
+        if !self.expected.is_empty() {
+            writeln!(f, "  = expected: {}", self.expected)?;
+        }
+        if let Some(r) = remedy(self.id) {
+            writeln!(f, "  = help: {r}")?;
+        }
+        Ok(())
+    }
+}
+
+/// Everything wrong with a deck that could not be read into a `Model`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeckErrors {
+    pub errors: Vec<Diagnostic>,
+    pub warnings: Vec<Diagnostic>,
+}
+
+impl fmt::Display for DeckErrors {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let mut all: Vec<&Diagnostic> = self.errors.iter().chain(&self.warnings).collect();
+        all.sort_by_key(|d| (d.line, d.column));
+        for d in &all {
+            writeln!(f, "{d}")?;
+        }
+        let file = all.first().map(|d| d.file.as_str()).unwrap_or("deck");
+        let ne = self.errors.len();
+        let nw = self.warnings.len();
+        write!(
+            f,
+            "{file}: {ne} error{}, {nw} warning{}",
+            if ne == 1 { "" } else { "s" },
+            if nw == 1 { "" } else { "s" }
+        )
+    }
+}
+
+impl std::error::Error for DeckErrors {}
+
+/// Where a diagnostic points: built by the card splitter for every field.
+#[derive(Debug, Clone, PartialEq)]
+pub(crate) struct Loc {
+    pub line: usize,
+    pub column: usize,
+    pub width: usize,
+    pub group: &'static str,
+    pub field: &'static str,
+    pub card_text: String,
+}
+
+/// Collects diagnostics while a deck is read.
+pub(crate) struct Sink {
+    pub file: String,
+    pub errors: Vec<Diagnostic>,
+    pub warnings: Vec<Diagnostic>,
+}
+
+impl Sink {
+    pub fn new(file: &str) -> Self {
+        Sink {
+            file: file.to_string(),
+            errors: Vec::new(),
+            warnings: Vec::new(),
+        }
+    }
+
+    fn make(
+        &self,
+        id: &'static str,
+        severity: Severity,
+        loc: &Loc,
+        message: String,
+        expected: String,
+    ) -> Diagnostic {
+        Diagnostic {
+            id,
+            severity,
+            file: self.file.clone(),
+            line: loc.line,
+            column: loc.column,
+            width: loc.width.max(1),
+            group: loc.group.to_string(),
+            field: loc.field.to_string(),
+            message,
+            expected,
+            card_text: loc.card_text.clone(),
+        }
+    }
+
+    pub fn error(
+        &mut self,
+        id: &'static str,
+        loc: &Loc,
+        message: impl Into<String>,
+        expected: impl Into<String>,
+    ) {
+        let d = self.make(id, Severity::Error, loc, message.into(), expected.into());
+        self.errors.push(d);
+    }
+
+    pub fn warn(
+        &mut self,
+        id: &'static str,
+        loc: &Loc,
+        message: impl Into<String>,
+        expected: impl Into<String>,
+    ) {
+        let d = self.make(id, Severity::Warning, loc, message.into(), expected.into());
+        self.warnings.push(d);
+    }
+}
