@@ -73,6 +73,32 @@ pub const KEYWORDS: &[&str] = &[
     "END",
 ];
 
+/// Group names as diagnostics show them, in the order of `KEYWORDS`.
+pub const GROUP_NAMES: &[&str] = &[
+    "*TITLE",
+    "*UNITS",
+    "*CONTROL",
+    "*PRIMARY NODE",
+    "*SECONDARY NODE",
+    "*CURVE",
+    "*SPRING",
+    "*PRESCRIBED MOTION",
+    "*INITIAL VELOCITY",
+    "*LOAD",
+    "*OUTPUT",
+    "*PLOT",
+    "*END",
+];
+
+/// The group name of a normalised keyword ("" when unknown).
+pub fn group_name(keyword: &str) -> &'static str {
+    KEYWORDS
+        .iter()
+        .position(|k| *k == keyword)
+        .map(|i| GROUP_NAMES[i])
+        .unwrap_or("")
+}
+
 /// Groups reserved for later versions: an error "not supported yet" (E109).
 pub const RESERVED: &[&str] = &[
     "BEAM",
@@ -156,11 +182,18 @@ pub fn sections(bytes: &[u8], sink: &mut Sink) -> Vec<Section> {
             .iter()
             .map(|&c| if c == '\t' { ' ' } else { c })
             .collect();
+        let group = if ended {
+            "*END"
+        } else if skipping {
+            ""
+        } else {
+            out.last().map(|s| group_name(&s.keyword)).unwrap_or("")
+        };
         let mk = |col: usize, width: usize| Loc {
             line,
             column: col,
             width,
-            group: "",
+            group,
             field: "",
             card_text: text.clone(),
         };

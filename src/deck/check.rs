@@ -93,7 +93,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         };
         sec_body.push(body);
     }
-    let node_pos = |n: NodeRef| -> Vec3 {
+    let node_pos = |n: NodeRef| -> Option<Vec3> {
         match n {
             NodeRef::Primary(b) => raw.primaries[b].position,
             NodeRef::Secondary(s) => raw.secondaries[s].position,
@@ -233,11 +233,14 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         {
             sink.warn("W301", &s.node_locs[1], format!("nodes {} and {} are on the same body (primary node {}): the spring never deforms", s.nodes[0].unwrap_or(0), s.nodes[1].unwrap_or(0), raw.primaries[ba].id.unwrap_or(0)), "nodes of two different bodies");
         }
-        let d = (node_pos(b) - node_pos(a)).norm();
+        let d = match (node_pos(a), node_pos(b)) {
+            (Some(pa), Some(pb)) => Some((pb - pa).norm()),
+            _ => None,
+        };
         let free_length = match s.free_length {
             Some(Some(l)) => l,
             Some(None) => {
-                if d == 0.0 {
+                if d == Some(0.0) {
                     sink.error(
                         "E207",
                         &s.free_length_loc,
@@ -249,7 +252,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
                         "nodes at distinct positions",
                     );
                 }
-                d
+                d.unwrap_or(0.0)
             }
             None => 0.0,
         };
@@ -501,7 +504,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             let v = velocity[b].unwrap_or([0.0; 6]);
             Body {
                 id: p.id.unwrap_or(0),
-                position: p.position,
+                position: p.position.unwrap_or_default(),
                 mass: p.mass.unwrap_or(0.0),
                 inertia: p.inertia.unwrap_or_default(),
                 fixed: p.fixed,
@@ -517,7 +520,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         .map(|(s, b)| SecondaryNode {
             id: s.id.unwrap_or(0),
             body: b.unwrap_or(0),
-            position: s.position,
+            position: s.position.unwrap_or_default(),
         })
         .collect();
     let curves = raw

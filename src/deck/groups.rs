@@ -121,7 +121,8 @@ pub struct Control {
 pub struct Primary {
     pub id: Option<u32>,
     pub id_loc: Loc,
-    pub position: Vec3,
+    /// None when a coordinate was unreadable.
+    pub position: Option<Vec3>,
     pub mass: Option<f64>,
     pub mass_loc: Loc,
     /// None when a field of the second card was unreadable or the card is missing.
@@ -137,7 +138,8 @@ pub struct Secondary {
     pub id_loc: Loc,
     pub parent: Option<u32>,
     pub parent_loc: Loc,
-    pub position: Vec3,
+    /// None when a coordinate was unreadable.
+    pub position: Option<Vec3>,
 }
 
 #[derive(Debug, Clone)]
@@ -408,7 +410,7 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             if let Some(&(_, l)) = seen.iter().find(|(k, _)| *k == s.keyword) {
                 sink.error(
                     "E118",
-                    &s.header.whole(""),
+                    &s.header.whole(super::card::group_name(&s.keyword)),
                     format!(
                         "*{} given twice (first on line {l}); this one is ignored",
                         s.keyword
@@ -568,6 +570,12 @@ fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     raw.control = Some(c);
 }
 
+/// Three coordinates (blank = 0); None when one is unreadable.
+fn coords(f: &[Field], sink: &mut Sink) -> Option<Vec3> {
+    let v: Vec<Option<f64>> = f.iter().map(|x| opt_real(x, 0.0, sink)).collect();
+    Some(Vec3::new(v[0]?, v[1]?, v[2]?))
+}
+
 fn fixed_code(f: &Field, sink: &mut Sink) -> [bool; 6] {
     let mut out = [false; 6];
     if f.spoiled || f.is_blank() {
@@ -602,10 +610,7 @@ fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     for pair in s.cards.chunks(2) {
         let f = split(&pair[0], G, PRIMARY1, false, sink);
         let id = req_id(&f[0], "the node id, an integer >= 1", sink);
-        let mut position = Vec3::zeros();
-        for k in 0..3 {
-            position[k] = opt_real(&f[k + 1], 0.0, sink).unwrap_or(0.0);
-        }
+        let position = coords(&f[1..4], sink);
         let mass = opt_real(&f[4], 0.0, sink);
         let fixed = fixed_code(&f[5], sink);
         let mut p = Primary {
@@ -664,10 +669,7 @@ fn secondary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             "the id of the primary node that carries this node",
             sink,
         );
-        let mut position = Vec3::zeros();
-        for k in 0..3 {
-            position[k] = opt_real(&f[k + 2], 0.0, sink).unwrap_or(0.0);
-        }
+        let position = coords(&f[2..5], sink);
         raw.secondaries.push(Secondary {
             id,
             id_loc: f[0].value_loc(),

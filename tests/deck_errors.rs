@@ -1,0 +1,707 @@
+//! The malformed-deck corpus (tests/decks/malformed): one deck per diagnostic
+//! class, each the same small valid base deck with one defect. Every test
+//! checks the exact id, line, column, group, field and message.
+
+use hsm::deck::{Diagnostic, Severity, read_bytes, read_file, read_str};
+use std::path::{Path, PathBuf};
+
+fn corpus(name: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/decks/malformed")
+        .join(format!("{name}.hsm"))
+}
+
+/// (deck, id, line, column, group, field, message)
+type Case = (
+    &'static str,
+    &'static str,
+    usize,
+    usize,
+    &'static str,
+    &'static str,
+    &'static str,
+);
+
+const CASES: &[Case] = &[
+    (
+        "e101_bad_real",
+        "E101",
+        9,
+        36,
+        "*PRIMARY NODE",
+        "Z",
+        "`1.5.3` is not a real number",
+    ),
+    (
+        "e101_embedded_blank",
+        "E101",
+        9,
+        37,
+        "*PRIMARY NODE",
+        "Z",
+        "blank inside the number `1 5` (blanks are not ignored)",
+    ),
+    (
+        "e102_real_in_integer",
+        "E102",
+        12,
+        8,
+        "*SPRING",
+        "ID",
+        "integer field holds the real number `1.5` (it is not truncated)",
+    ),
+    (
+        "e103_overflow",
+        "E103",
+        9,
+        29,
+        "*PRIMARY NODE",
+        "Y",
+        "`0.1.00000001` runs from field Y (columns 21-30) into field Z (columns 31-40)",
+    ),
+    (
+        "e104_past_col80",
+        "E104",
+        13,
+        85,
+        "*SPRING",
+        "",
+        "text past column 80: `K`",
+    ),
+    (
+        "e105_tab",
+        "E105",
+        13,
+        11,
+        "*SPRING",
+        "",
+        "tab character in a card (1 on this line); read as one blank each",
+    ),
+    (
+        "e106_non_ascii",
+        "E106",
+        9,
+        38,
+        "*PRIMARY NODE",
+        "Z",
+        "non-ASCII character '−' in a data field",
+    ),
+    (
+        "e107_non_utf8",
+        "E107",
+        9,
+        40,
+        "*PRIMARY NODE",
+        "Z",
+        "non-UTF-8 byte in a data field",
+    ),
+    (
+        "e108_unknown_header",
+        "E108",
+        11,
+        1,
+        "",
+        "",
+        "unknown header keyword `*SPRINGS`; its cards are skipped",
+    ),
+    (
+        "e109_reserved_group",
+        "E109",
+        14,
+        1,
+        "",
+        "",
+        "card group *BEAM is not supported yet; its cards are skipped",
+    ),
+    (
+        "e110_data_before_header",
+        "E110",
+        2,
+        10,
+        "",
+        "",
+        "data card before any header card (this and the following data cards are skipped)",
+    ),
+    (
+        "e111_header_not_col1",
+        "E111",
+        11,
+        3,
+        "",
+        "",
+        "header card starts in column 3 (read as a header)",
+    ),
+    (
+        "e112_missing_field",
+        "E112",
+        5,
+        1,
+        "*CONTROL",
+        "TEND",
+        "missing required field TEND: the end time of the run, > 0",
+    ),
+    (
+        "e113_out_of_range",
+        "E113",
+        5,
+        27,
+        "*CONTROL",
+        "DTFRAC",
+        "DTFRAC = 1.5 is not in (0, 1]",
+    ),
+    (
+        "e114_missing_continuation",
+        "E114",
+        9,
+        1,
+        "*PRIMARY NODE",
+        "",
+        "primary node 2 has no inertia card (the group ends here)",
+    ),
+    (
+        "e115_missing_control",
+        "E115",
+        2,
+        1,
+        "*CONTROL",
+        "",
+        "the deck has no *CONTROL group (end time and time step)",
+    ),
+    (
+        "e116_missing_title_card",
+        "E116",
+        2,
+        1,
+        "*TITLE",
+        "",
+        "*TITLE is followed by no title card",
+    ),
+    (
+        "e117_extra_card",
+        "E117",
+        7,
+        8,
+        "*CONTROL",
+        "",
+        "extra card in *CONTROL: *CONTROL has two cards",
+    ),
+    (
+        "e118_group_twice",
+        "E118",
+        6,
+        1,
+        "*CONTROL",
+        "",
+        "*CONTROL given twice (first on line 4); this one is ignored",
+    ),
+    (
+        "e119_bad_fixed_code",
+        "E119",
+        7,
+        58,
+        "*PRIMARY NODE",
+        "FIXED",
+        "fixed-DOF code `111` is not six digits 0 or 1",
+    ),
+    (
+        "e120_text_after_last_field",
+        "E120",
+        13,
+        47,
+        "*SPRING",
+        "",
+        "text after the last field of the card (columns 41-80 must be blank)",
+    ),
+    (
+        "e201_duplicate_node",
+        "E201",
+        15,
+        10,
+        "*SECONDARY NODE",
+        "ID",
+        "node id 2 is already defined on line 9",
+    ),
+    (
+        "e202_duplicate_curve",
+        "E202",
+        20,
+        10,
+        "*CURVE",
+        "LCID",
+        "curve id 5 is already defined on line 17",
+    ),
+    (
+        "e203_duplicate_spring",
+        "E203",
+        14,
+        10,
+        "*SPRING",
+        "ID",
+        "spring id 1 is already defined on line 12",
+    ),
+    (
+        "e204_unknown_node",
+        "E204",
+        12,
+        30,
+        "*SPRING",
+        "N2",
+        "node 3 is not defined",
+    ),
+    (
+        "e205_not_primary",
+        "E205",
+        17,
+        10,
+        "*PRESCRIBED MOTION",
+        "NODE",
+        "node 3 is a secondary node; a primary node is required here",
+    ),
+    (
+        "e206_self_spring",
+        "E206",
+        12,
+        30,
+        "*SPRING",
+        "N2",
+        "spring joins node 2 to itself",
+    ),
+    (
+        "e207_zero_length",
+        "E207",
+        17,
+        41,
+        "*SPRING",
+        "L0",
+        "nodes 3 and 2 coincide and L0 is blank: the spring has no direction",
+    ),
+    (
+        "e208_zero_mass",
+        "E208",
+        9,
+        49,
+        "*PRIMARY NODE",
+        "MASS",
+        "node 2 has mass 0 and free translations",
+    ),
+    (
+        "e209_inertia",
+        "E209",
+        10,
+        1,
+        "*PRIMARY NODE",
+        "IXX-IZX",
+        "node 2 has an inertia tensor that is not positive definite, and free rotations",
+    ),
+    (
+        "e210_curve_abscissae",
+        "E210",
+        18,
+        49,
+        "*CURVE",
+        "X3",
+        "point 3 has abscissa 1 after 1 (point 2): abscissae must increase",
+    ),
+    (
+        "e211_curve_count",
+        "E211",
+        17,
+        20,
+        "*CURVE",
+        "NPTS",
+        "NPTS = 3 but the cards that follow hold 2 points",
+    ),
+    (
+        "e212_unknown_curve",
+        "E212",
+        15,
+        40,
+        "*PRESCRIBED MOTION",
+        "LCID",
+        "curve 6 is not defined",
+    ),
+    (
+        "e213_fixed_and_prescribed",
+        "E213",
+        15,
+        20,
+        "*PRESCRIBED MOTION",
+        "DOF",
+        "DOF Z of node 1 is fixed (FIXED code on line 7) and prescribed",
+    ),
+    (
+        "e214_prescribed_twice",
+        "E214",
+        16,
+        20,
+        "*PRESCRIBED MOTION",
+        "DOF",
+        "DOF Z of node 2 is already prescribed on line 15",
+    ),
+    (
+        "e215_negative_stiffness",
+        "E215",
+        13,
+        6,
+        "*SPRING",
+        "K",
+        "negative stiffness K = -100",
+    ),
+    (
+        "e216_velocity_twice",
+        "E216",
+        16,
+        10,
+        "*INITIAL VELOCITY",
+        "NODE",
+        "node 2 already has an initial velocity on line 15",
+    ),
+    (
+        "e217_stiffness_and_curve",
+        "E217",
+        13,
+        7,
+        "*SPRING",
+        "K",
+        "spring has both K = 100 and curve LCID = 5",
+    ),
+    (
+        "e218_secondary_missing_primary",
+        "E218",
+        15,
+        20,
+        "*SECONDARY NODE",
+        "PID",
+        "secondary node 3 sits on primary node 9, which is not defined",
+    ),
+    (
+        "e219_not_secondary",
+        "E219",
+        15,
+        20,
+        "*OUTPUT",
+        "ID1",
+        "node 2 is a primary node; NODE lists secondary nodes (use BODY)",
+    ),
+    (
+        "w301_same_body",
+        "W301",
+        17,
+        30,
+        "*SPRING",
+        "N2",
+        "nodes 2 and 3 are on the same body (primary node 2): the spring never deforms",
+    ),
+    (
+        "w302_unused_curve",
+        "W302",
+        15,
+        10,
+        "*CURVE",
+        "LCID",
+        "curve 5 is never used",
+    ),
+    (
+        "w303_missing_title",
+        "W303",
+        2,
+        1,
+        "*TITLE",
+        "",
+        "the deck has no *TITLE group; the title is left empty",
+    ),
+    (
+        "w304_after_end",
+        "W304",
+        15,
+        1,
+        "*END",
+        "",
+        "card after *END ignored (and every card after it)",
+    ),
+    (
+        "w305_tab_in_comment",
+        "W305",
+        2,
+        2,
+        "",
+        "",
+        "tab character in a comment card",
+    ),
+    (
+        "w306_non_ascii_title",
+        "W306",
+        3,
+        15,
+        "*TITLE",
+        "TITLE",
+        "non-ASCII character '°' in text",
+    ),
+    (
+        "w307_non_utf8_comment",
+        "W307",
+        2,
+        11,
+        "",
+        "",
+        "non-UTF-8 byte in text (shown as U+FFFD)",
+    ),
+    (
+        "w308_slack_ignored",
+        "W308",
+        12,
+        58,
+        "*SPRING",
+        "SLACK",
+        "SLACK acts only on a tension-only spring (ACTION 1); ignored",
+    ),
+    (
+        "w309_velocity_on_fixed",
+        "W309",
+        15,
+        19,
+        "*INITIAL VELOCITY",
+        "VX",
+        "DOF X of node 1 is fixed: its initial velocity 1 is ignored",
+    ),
+];
+
+fn check(d: &Diagnostic, c: &Case) {
+    let (name, id, line, column, group, field, message) = *c;
+    assert_eq!(
+        (
+            d.id,
+            d.line,
+            d.column,
+            d.group.as_str(),
+            d.field.as_str(),
+            d.message.as_str()
+        ),
+        (id, line, column, group, field, message),
+        "deck {name}"
+    );
+    assert!(
+        d.file.ends_with(&format!("{name}.hsm")),
+        "deck {name}: file {}",
+        d.file
+    );
+    assert!(!d.expected.is_empty(), "deck {name}: no 'expected' text");
+    assert!(!d.card_text.is_empty(), "deck {name}: no card text");
+}
+
+#[test]
+fn every_error_deck_gives_exactly_its_error() {
+    let mut seen = 0;
+    for c in CASES.iter().filter(|c| c.1.starts_with('E')) {
+        let e = read_file(&corpus(c.0)).expect_err(c.0);
+        assert_eq!(e.errors.len(), 1, "deck {}: {e}", c.0);
+        assert_eq!(e.errors[0].severity, Severity::Error);
+        check(&e.errors[0], c);
+        seen += 1;
+    }
+    assert_eq!(seen, 40);
+}
+
+#[test]
+fn every_warning_deck_reads_with_exactly_its_warning() {
+    let mut seen = 0;
+    for c in CASES.iter().filter(|c| c.1.starts_with('W')) {
+        let l = read_file(&corpus(c.0)).unwrap_or_else(|e| panic!("deck {}: {e}", c.0));
+        assert_eq!(l.warnings.len(), 1, "deck {}: {:?}", c.0, l.warnings);
+        assert_eq!(l.warnings[0].severity, Severity::Warning);
+        check(&l.warnings[0], c);
+        seen += 1;
+    }
+    assert_eq!(seen, 9);
+}
+
+#[test]
+fn every_documented_id_has_a_corpus_deck() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/decks/malformed");
+    for &(id, _, _) in hsm::deck::CODES {
+        if id == "E001" {
+            continue; // an unreadable file: tested below
+        }
+        assert!(CASES.iter().any(|c| c.1 == id), "{id} has no case");
+        let prefix = id.to_ascii_lowercase();
+        let found = std::fs::read_dir(&dir).unwrap().any(|e| {
+            e.unwrap()
+                .file_name()
+                .to_string_lossy()
+                .starts_with(&prefix)
+        });
+        assert!(found, "{id} has no corpus deck");
+    }
+    let docs =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/deck-format.md"))
+            .unwrap();
+    for &(id, _, _) in hsm::deck::CODES {
+        assert!(
+            docs.contains(&format!("| {id} |")),
+            "{id} missing from the docs table"
+        );
+    }
+}
+
+#[test]
+fn several_errors_are_all_reported() {
+    let e = read_file(&corpus("multiple_errors")).unwrap_err();
+    let got: Vec<(&str, usize, usize, &str)> = e
+        .errors
+        .iter()
+        .map(|d| (d.id, d.line, d.column, d.field.as_str()))
+        .collect();
+    assert_eq!(
+        got,
+        vec![
+            ("E113", 5, 17, "DT"),
+            ("E208", 9, 49, "MASS"),
+            ("E204", 12, 30, "N2"),
+            ("E215", 13, 6, "K"),
+            ("E109", 14, 1, ""),
+        ]
+    );
+    let text = e.to_string();
+    assert!(
+        text.ends_with("multiple_errors.hsm: 5 errors, 0 warnings"),
+        "{text}"
+    );
+}
+
+#[test]
+fn rendered_diagnostic_has_the_caret_under_the_field() {
+    let e = read_file(&corpus("e101_bad_real")).unwrap_err();
+    let file = e.errors[0].file.clone();
+    let want = format!(
+        "error[E101]: `1.5.3` is not a real number
+ --> {file}:9:36
+  |
+9 |          2        0.        0.     1.5.3        1.
+  |                                    ^^^^^
+  = card *PRIMARY NODE, field Z
+  = expected: a real number, e.g. 1.5, -2., .5, 1.5E-3, 1.5D-3, 1.5-3, 2+4, or blank
+  = help: write a number such as 1.5, -2., .5, 1.5E-3, 1.5D-3 or 1.5-3, with no blank inside
+"
+    );
+    assert_eq!(e.errors[0].to_string(), want);
+}
+
+#[test]
+fn unreadable_file_is_a_diagnostic() {
+    let e = read_file(Path::new("/nonexistent/deck.hsm")).unwrap_err();
+    assert_eq!(e.errors.len(), 1);
+    assert_eq!(e.errors[0].id, "E001");
+    assert_eq!(e.errors[0].file, "/nonexistent/deck.hsm");
+    assert!(e.errors[0].message.starts_with("cannot read the deck file"));
+}
+
+const BASE: &str = "*TITLE
+t
+*CONTROL
+       1.0
+*PRIMARY NODE
+         1        0.        0.        0.        1.
+        1.        1.        1.
+";
+
+fn only_error(text: &str) -> Diagnostic {
+    let e = read_str(text, "x.hsm").unwrap_err();
+    assert_eq!(e.errors.len(), 1, "{e}");
+    e.errors[0].clone()
+}
+
+#[test]
+fn free_format_errors_point_at_the_segment() {
+    let d = only_error(&format!("{BASE}*SECONDARY NODE\n5, 1, 1.0, 2..0, 3.0\n"));
+    assert_eq!(
+        (d.id, d.line, d.column, d.width, d.field.as_str()),
+        ("E101", 9, 12, 4, "Y")
+    );
+    let d = only_error(&format!(
+        "{BASE}*SECONDARY NODE\n5, 1, 1.0, 2.0, 3.0, 4.0\n"
+    ));
+    assert_eq!(
+        (d.id, d.column, d.message.as_str()),
+        ("E120", 22, "free-format card has more than 5 fields")
+    );
+}
+
+#[test]
+fn integer_and_id_rules() {
+    let d = only_error(&format!("{BASE}*SECONDARY NODE\n         0         1\n"));
+    assert_eq!(
+        (d.id, d.field.as_str(), d.message.as_str()),
+        ("E113", "ID", "id 0 out of range")
+    );
+    let d = only_error(&format!("{BASE}*SECONDARY NODE\n        1E         1\n"));
+    assert_eq!(
+        (d.id, d.message.as_str()),
+        ("E102", "`1E` is not an integer")
+    );
+    let d = only_error(&format!("{BASE}*SECONDARY NODE\n                   1\n"));
+    assert_eq!((d.id, d.field.as_str()), ("E112", "ID"));
+}
+
+#[test]
+fn a_data_field_overflowing_the_last_field_is_an_overflow() {
+    // TEND is field 1 of 6 (columns 1-60); a value running from column 60 into 61.
+    let d = only_error(&format!(
+        "*TITLE\nt\n*CONTROL\n       1.0{}1.0E-3\n",
+        " ".repeat(48)
+    ));
+    assert_eq!(
+        (d.id, d.line, d.column, d.field.as_str()),
+        ("E103", 4, 59, "DTPLOT")
+    );
+}
+
+#[test]
+fn control_ranges() {
+    for (card, field) in [
+        ("      -1.0", "TEND"),
+        ("       1.0       0.0", "DT"),
+        ("       1.0                 0.", "DTFRAC"),
+        ("       1.0                         -0.1", "DTPRINT"),
+        (
+            "       1.0                                      0.",
+            "DTOUT",
+        ),
+    ] {
+        let d = only_error(&format!("*TITLE\nt\n*CONTROL\n{card}\n"));
+        assert_eq!((d.id, d.field.as_str()), ("E113", field), "card {card:?}");
+    }
+}
+
+#[test]
+fn non_utf8_bytes_in_a_title_are_a_warning() {
+    let mut deck = b"*TITLE\nna\xefve\n*CONTROL\n       1.0\n".to_vec();
+    deck.extend_from_slice(b"*PRIMARY NODE\n         1        0.        0.        0.        1.\n        1.        1.        1.\n");
+    let l = read_bytes(&deck, "b.hsm").unwrap();
+    assert_eq!(l.model.title, "na\u{FFFD}ve");
+    assert_eq!(l.warnings.len(), 1);
+    assert_eq!((l.warnings[0].id, l.warnings[0].column), ("W307", 3));
+}
+
+#[test]
+fn header_rules() {
+    // Lower case, underscores and extra blanks are accepted in keywords.
+    let l = read_str(
+        &BASE
+            .replace("*PRIMARY NODE", "*primary_node")
+            .replace("*CONTROL", "*Control  "),
+        "h.hsm",
+    )
+    .unwrap();
+    assert_eq!(l.model.bodies.len(), 1);
+    // Cards of an unknown group are skipped, not reported again.
+    let e = read_str(&format!("{BASE}*FOO BAR\n1.5.5\nxx\n"), "h.hsm").unwrap_err();
+    assert_eq!(e.errors.len(), 1);
+    assert_eq!(
+        e.errors[0].message,
+        "unknown header keyword `*FOO BAR`; its cards are skipped"
+    );
+    for r in hsm::deck::RESERVED {
+        let d = only_error(&format!("{BASE}*{r}\n         1\n"));
+        assert_eq!(d.id, "E109", "{r}");
+    }
+}

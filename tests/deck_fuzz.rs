@@ -1,0 +1,133 @@
+//! Reading never panics: thousands of truncated, mutated and random decks.
+//! Deterministic (xorshift PRNG with a fixed seed), so a failure reproduces.
+
+use hsm::deck::read_bytes;
+use std::path::Path;
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+const ALPHABET: &[u8] = b" 0123456789.,+-eEdD*$\t\n\r\xff\xc3\xa9xyzPRIMARYNODESPRINGCURVE";
+
+fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
+    let mut v = src.to_vec();
+    for _ in 0..1 + rng.below(8) {
+        match rng.below(7) {
+            0 => v.truncate(rng.below(v.len() + 1)),
+            1 if !v.is_empty() => {
+                let i = rng.below(v.len());
+                v[i] = ALPHABET[rng.below(ALPHABET.len())];
+            }
+            2 => {
+                let i = rng.below(v.len() + 1);
+                v.insert(i, ALPHABET[rng.below(ALPHABET.len())]);
+            }
+            3 if !v.is_empty() => {
+                let i = rng.below(v.len());
+                let n = rng.below(40).min(v.len() - i);
+                v.drain(i..i + n);
+            }
+            4 => {
+                // Duplicate or drop a whole line.
+                let lines: Vec<&[u8]> = v.split(|&b| b == b'\n').collect();
+                let k = rng.below(lines.len());
+                let mut out = Vec::new();
+                let dup = rng.below(2) == 0;
+                for (i, l) in lines.iter().enumerate() {
+                    if i == k && !dup {
+                        continue;
+                    }
+                    out.extend_from_slice(l);
+                    out.push(b'\n');
+                    if i == k {
+                        out.extend_from_slice(l);
+                        out.push(b'\n');
+                    }
+                }
+                v = out;
+            }
+            5 => {
+                let i = rng.below(v.len() + 1);
+                let junk: Vec<u8> = (0..rng.below(120))
+                    .map(|_| (rng.next() & 0xff) as u8)
+                    .collect();
+                v.splice(i..i, junk);
+            }
+            _ => {
+                let i = rng.below(v.len() + 1);
+                v.splice(i..i, b"9999999999999999999999,1e999,-0,".iter().copied());
+            }
+        }
+    }
+    v
+}
+
+fn read_all(dir: &Path) -> Vec<Vec<u8>> {
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "hsm"))
+        .collect();
+    v.sort();
+    v.iter().map(|p| std::fs::read(p).unwrap()).collect()
+}
+
+#[test]
+fn mutated_decks_never_panic() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut seeds = read_all(&root.join("tests/decks/malformed"));
+    seeds.push(std::fs::read(root.join("tests/decks/valid_full.hsm")).unwrap());
+    seeds.push(std::fs::read(root.join("decks/dri_step.hsm")).unwrap());
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let mut failures = 0usize;
+    for i in 0..4000 {
+        let src = &seeds[i % seeds.len()];
+        let deck = mutate(&mut rng, src);
+        let r = std::panic::catch_unwind(|| read_bytes(&deck, "fuzz.hsm"));
+        match r {
+            Ok(Ok(_)) => {}
+            Ok(Err(e)) => {
+                // Every error is located and renders.
+                assert!(!e.errors.is_empty());
+                let _ = e.to_string();
+            }
+            Err(_) => {
+                failures += 1;
+                eprintln!("panic on input {i}: {:?}", String::from_utf8_lossy(&deck));
+            }
+        }
+    }
+    assert_eq!(failures, 0);
+}
+
+#[test]
+fn random_bytes_and_truncations_never_panic() {
+    let mut rng = Rng(42);
+    for _ in 0..500 {
+        let n = rng.below(400);
+        let bytes: Vec<u8> = (0..n)
+            .map(|_| ALPHABET[rng.below(ALPHABET.len())])
+            .collect();
+        let _ = read_bytes(&bytes, "r.hsm");
+        let raw: Vec<u8> = (0..n).map(|_| (rng.next() & 0xff) as u8).collect();
+        let _ = read_bytes(&raw, "r.hsm");
+    }
+    let chain =
+        std::fs::read(Path::new(env!("CARGO_MANIFEST_DIR")).join("decks/chain_n8.hsm")).unwrap();
+    for k in 0..40 {
+        let cut = chain.len() * k / 40;
+        let _ = read_bytes(&chain[..cut], "cut.hsm");
+    }
+    let _ = read_bytes(b"", "empty.hsm");
+    let _ = read_bytes(b"\n\n\n", "blank.hsm");
+}
