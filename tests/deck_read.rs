@@ -86,7 +86,7 @@ fn secondary_nodes_curves_and_springs() {
     assert_eq!(m.curves.len(), 2);
     assert_eq!(m.curves[0].id, 7);
     assert_eq!(m.curves[0].x, vec![0.0, 25.0, 50.0, 75.0, 100.0]);
-    assert_eq!(m.curves[0].y, vec![0.0, 0.7071068, 1.0, 0.7071068, 0.0]);
+    assert_eq!(m.curves[0].y, vec![0.0, 0.75, 1.0, 0.75, 0.0]);
     assert_eq!(m.curves[0].extrapolation, Extrapolation::Hold);
     assert_eq!(m.curves[1].extrapolation, Extrapolation::Linear);
     assert_eq!(m.curves[1].y, vec![0.0, 0.12, 1.5]);
@@ -342,5 +342,25 @@ fn chain_generator_reproduces_the_committed_decks() {
     assert!(
         out.stdout == committed,
         "tools/gen_chain_deck.py 8 differs from decks/chain_n8.hsm"
+    );
+}
+
+#[test]
+fn worked_deck_of_the_docs_reads_and_equals_the_shipped_step_deck() {
+    let doc = std::fs::read_to_string(path("docs/deck-format.md")).unwrap();
+    let start = doc.find("## Worked deck").unwrap();
+    let block = &doc[start..];
+    let a = block.find("```\n").unwrap() + 4;
+    let b = a + block[a..].find("```").unwrap();
+    let mut worked = read_str(&block[a..b], "worked.hsm")
+        .unwrap_or_else(|e| panic!("{e}"))
+        .model;
+    let step = shipped("dri_step.hsm");
+    worked.source = step.source.clone();
+    assert_eq!(worked, step);
+    assert_relative_eq!(
+        worked.prescribed[0].function.value_scale,
+        98.0665,
+        max_relative = 1e-15
     );
 }
