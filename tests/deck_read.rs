@@ -364,3 +364,35 @@ fn worked_deck_of_the_docs_reads_and_equals_the_shipped_step_deck() {
         max_relative = 1e-15
     );
 }
+
+const MINI: &str = "*TITLE\nmini, with a comma\n*CONTROL\n       1.0\n*PRIMARY NODE\n         1        0.        0.        0.        1.\n        1.        1.        1.\n";
+
+#[test]
+fn commas_in_text_fields_do_not_make_free_format() {
+    let deck = format!(
+        "{MINI}*CURVE\n         1         2         1 force, N vs mm\n        0.        0.        1.        1.\n*curve\n2, 2, 0, a, b, c\n0,0\n1,1\n*LOAD\n1,1,1\n1,2,2\n"
+    );
+    let m = read_str(&deck, "c.hsm")
+        .unwrap_or_else(|e| panic!("{e}"))
+        .model;
+    assert_eq!(m.title, "mini, with a comma");
+    assert_eq!(m.curves[0].extrapolation, Extrapolation::Linear);
+    assert_eq!((m.curves[1].id, m.curves[1].x.clone()), (2, vec![0.0, 1.0]));
+    assert_eq!(m.loads.len(), 2);
+}
+
+#[test]
+fn crlf_blank_cards_and_comments_are_ignored() {
+    let deck = format!("$ comment\r\n\r\n{}", MINI.replace('\n', "\r\n\r\n"));
+    let m = read_str(&deck, "crlf.hsm")
+        .unwrap_or_else(|e| panic!("{e}"))
+        .model;
+    assert_eq!(m.title, "mini, with a comma");
+    assert_eq!(m.bodies[0].inertia, Mat3::identity());
+}
+
+#[test]
+fn io_path_is_the_model_source() {
+    let m = shipped("dri_step.hsm");
+    assert!(m.source.ends_with("decks/dri_step.hsm"), "{}", m.source);
+}

@@ -33,8 +33,9 @@ fn sign(i: &str) -> IResult<&str, Option<char>> {
     opt(one_of("+-")).parse(i)
 }
 
-/// `digits[.digits]` or `.digits`. (The consumed slice is taken by hand:
-/// nom 8.0.0's `recognize` over a tuple returned a short slice here.)
+/// `digits[.digits]` or `.digits`. The consumed slice is taken by hand: with
+/// nom 8.0.0, `recognize((char('.'), digit0))` on ".5" consumes ".5" but returns
+/// "." (seen when writing this parser), which would read 1.5 as 1.
 fn mantissa(i: &str) -> IResult<&str, &str> {
     let (rest, _) = alt((
         (digit1, opt((char('.'), digit0))).map(|_| ()),
