@@ -705,3 +705,34 @@ fn header_rules() {
         assert_eq!(d.id, "E109", "{r}");
     }
 }
+
+#[test]
+fn references_to_missing_things_in_every_group() {
+    let d = only_error(&format!(
+        "{BASE}*LOAD\n         7         1         1\n*CURVE\n1,2\n0,0,1,1\n"
+    ));
+    assert_eq!(
+        (d.id, d.group.as_str(), d.field.as_str(), d.message.as_str()),
+        ("E204", "*LOAD", "NODE", "node 7 is not defined")
+    );
+    let d = only_error(&format!("{BASE}*INITIAL VELOCITY\n         7        1.\n"));
+    assert_eq!(
+        (d.id, d.group.as_str(), d.line),
+        ("E204", "*INITIAL VELOCITY", 9)
+    );
+    let d = only_error(&format!("{BASE}*OUTPUT\nSPRING             4\n"));
+    assert_eq!(
+        (d.id, d.field.as_str(), d.message.as_str()),
+        ("E204", "ID1", "spring 4 is not defined")
+    );
+    let d = only_error(&format!("{BASE}*OUTPUT\nBODIES             1\n"));
+    assert_eq!(
+        (d.id, d.message.as_str()),
+        ("E113", "output kind `BODIES` is unknown")
+    );
+    // A secondary node may sit on a primary node defined after it; not on a secondary node.
+    let deck = format!("*SECONDARY NODE\n5,1,0,0,1\n{BASE}");
+    assert!(read_str(&deck, "order.hsm").is_ok());
+    let d = only_error(&format!("{BASE}*SECONDARY NODE\n5,6,0,0,1\n6,1,0,0,1\n"));
+    assert_eq!((d.id, d.line, d.field.as_str()), ("E205", 9, "PID"));
+}

@@ -57,7 +57,6 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             }
         }
     }
-    let mut sec_body: Vec<Option<usize>> = Vec::new();
     for (i, s) in raw.secondaries.iter().enumerate() {
         if let Some(id) = s.id {
             if let Some(&(_, line)) = nodes.get(&id) {
@@ -71,25 +70,36 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
                 nodes.insert(id, (NodeRef::Secondary(i), s.id_loc.line));
             }
         }
+    }
+    // Parents resolved once every id is known (a node may come after its users).
+    let mut sec_body: Vec<Option<usize>> = Vec::new();
+    for s in &raw.secondaries {
         let body = match s.parent {
             None => None,
-            Some(pid) => match nodes.get(&pid).map(|n| n.0) {
-                Some(NodeRef::Primary(b)) => Some(b),
-                Some(NodeRef::Secondary(_)) => {
-                    sink.error("E205", &s.parent_loc, format!("node {pid} is a secondary node; a secondary node must sit on a primary node"), "the id of a *PRIMARY NODE");
-                    None
-                }
-                None => {
-                    // A primary node defined later in the deck is fine.
-                    match raw.primaries.iter().position(|p| p.id == Some(pid)) {
-                        Some(b) => Some(b),
-                        None => {
-                            sink.error("E218", &s.parent_loc, format!("secondary node {} sits on primary node {pid}, which is not defined", s.id.map(|x| x.to_string()).unwrap_or("?".into())), "the id of a *PRIMARY NODE");
-                            None
-                        }
+            Some(pid) => {
+                match nodes.get(&pid).map(|n| n.0) {
+                    Some(NodeRef::Primary(b)) => Some(b),
+                    Some(NodeRef::Secondary(_)) => {
+                        sink.error(
+                        "E205",
+                        &s.parent_loc,
+                        format!("node {pid} is a secondary node; a secondary node must sit on a primary node"),
+                        "the id of a *PRIMARY NODE",
+                    );
+                        None
+                    }
+                    None => {
+                        let id = s.id.map(|x| x.to_string()).unwrap_or("?".into());
+                        sink.error(
+                        "E218",
+                        &s.parent_loc,
+                        format!("secondary node {id} sits on primary node {pid}, which is not defined"),
+                        "the id of a *PRIMARY NODE",
+                    );
+                        None
                     }
                 }
-            },
+            }
         };
         sec_body.push(body);
     }
