@@ -15,7 +15,10 @@ const NS: [usize; 4] = [8, 24, 100, 400];
 
 fn peer_table() {
     println!("\nhexapod chain, dt = 1e-5, 25 000 steps, one thread, median of 3");
-    println!("{:>5} {:>6} {:>10} {:>14} {:>12}", "N", "legs", "wall [s]", "ns/leg/step", "steps/s");
+    println!(
+        "{:>5} {:>6} {:>10} {:>14} {:>12}",
+        "N", "legs", "wall [s]", "ns/leg/step", "steps/s"
+    );
     for n in NS {
         let model = hexapod_chain(n, 1e-5, 4001);
         let legs = model.springs.len();
@@ -33,7 +36,14 @@ fn peer_table() {
             .collect();
         walls.sort_by(f64::total_cmp);
         let w = walls[1];
-        println!("{:>5} {:>6} {:>10.4} {:>14.1} {:>12.0}", n, legs, w, w * 1e9 / (25_000.0 * legs as f64), 25_000.0 / w);
+        println!(
+            "{:>5} {:>6} {:>10.4} {:>14.1} {:>12.0}",
+            n,
+            legs,
+            w,
+            w * 1e9 / (25_000.0 * legs as f64),
+            25_000.0 / w
+        );
     }
 }
 

@@ -13,12 +13,18 @@ pub fn dri_step(a_g: f64, zeta: f64) -> f64 {
 /// j = 1..n (e.g. Meirovitch, Fundamentals of Vibrations, 2001, sec. 7.x; the
 /// eigenvalues of the tridiagonal matrix with a free last row).
 pub fn fixed_free_chain_frequencies(n: usize, k: f64, m: f64) -> Vec<f64> {
-    (1..=n).map(|j| 2.0 * (k / m).sqrt() * (((2 * j - 1) as f64) * PI / (2.0 * (2 * n + 1) as f64)).sin()).collect()
+    (1..=n)
+        .map(|j| {
+            2.0 * (k / m).sqrt() * (((2 * j - 1) as f64) * PI / (2.0 * (2 * n + 1) as f64)).sin()
+        })
+        .collect()
 }
 
 /// Mode shape j (1-based) of that chain: phi_i = sin(i (2j - 1) pi / (2n + 1)), i = 1..n.
 pub fn fixed_free_chain_mode(n: usize, j: usize) -> Vec<f64> {
-    (1..=n).map(|i| ((i * (2 * j - 1)) as f64 * PI / (2 * n + 1) as f64).sin()).collect()
+    (1..=n)
+        .map(|i| ((i * (2 * j - 1)) as f64 * PI / (2 * n + 1) as f64).sin())
+        .collect()
 }
 
 /// Free-free two-mass oscillator: omega = sqrt(k (1/m1 + 1/m2)).

@@ -9,8 +9,8 @@
 //!
 //! Everything is allocated in `new`; `step` allocates nothing.
 
-use super::kernels::{cross, mul, mul_transpose};
 use super::dof::{Constrained, DofMode, dof_modes};
+use super::kernels::{cross, mul, mul_transpose};
 use super::points::PointSet;
 use super::rotation::{free_rotations, rotate_world, rotation_matrix};
 use crate::elements::spring::{SpringGroup, SpringOut};
@@ -108,7 +108,10 @@ impl<'m> CentralDifference<'m> {
             .iter()
             .map(|m| m[..3].iter().all(DofMode::is_free))
             .collect();
-        let rot_free: Vec<bool> = modes.iter().map(|m| m[3..].iter().all(DofMode::is_free)).collect();
+        let rot_free: Vec<bool> = modes
+            .iter()
+            .map(|m| m[3..].iter().all(DofMode::is_free))
+            .collect();
         let free_rotating = (0..nb as u32).filter(|&b| rot_free[b as usize]).collect();
 
         // Springs of each point, in spring order: the parallel gather sums in the same
@@ -271,14 +274,23 @@ impl<'m> CentralDifference<'m> {
                     let c = self.constrained(b, d + 3);
                     let wh = c.half_step_velocity(t, self.omega[b][d], self.alpha[b][d]);
                     self.omega[b][d] = wh;
-                    self.omega_pred[b][d] =
-                        if c.mode.is_free() { wh + h * self.alpha[b][d] } else { c.velocity_acceleration(t1, wh).0 };
+                    self.omega_pred[b][d] = if c.mode.is_free() {
+                        wh + h * self.alpha[b][d]
+                    } else {
+                        c.velocity_acceleration(t1, wh).0
+                    };
                 }
                 rotate_world(&mut self.q[b], &(dt * self.omega[b]));
                 self.rot[b] = rotation_matrix(&self.q[b]);
             }
         }
-        free_rotations(&self.free_rotating, &mut self.q, &mut self.l_body, &self.inv_inertia, dt);
+        free_rotations(
+            &self.free_rotating,
+            &mut self.q,
+            &mut self.l_body,
+            &self.inv_inertia,
+            dt,
+        );
         for &b in &self.free_rotating {
             let b = b as usize;
             self.rot[b] = rotation_matrix(&self.q[b]);
@@ -304,7 +316,10 @@ impl<'m> CentralDifference<'m> {
                 if !first {
                     self.l_body[b] += h * mul_transpose(&self.rot[b], &self.moment[b]);
                 }
-                self.omega[b] = mul(&self.rot[b], &self.inv_inertia[b].component_mul(&self.l_body[b]));
+                self.omega[b] = mul(
+                    &self.rot[b],
+                    &self.inv_inertia[b].component_mul(&self.l_body[b]),
+                );
                 self.reaction_moment[b] = Vec3::zeros();
             } else {
                 self.constrained_rotation(b, t, first);
@@ -332,7 +347,12 @@ impl<'m> CentralDifference<'m> {
         let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
         let pts = &mut self.points;
         if self.parallel {
-            (pts.body.par_iter(), pts.offset.par_iter(), pts.pos.par_iter_mut(), pts.vel.par_iter_mut())
+            (
+                pts.body.par_iter(),
+                pts.offset.par_iter(),
+                pts.pos.par_iter_mut(),
+                pts.vel.par_iter_mut(),
+            )
                 .into_par_iter()
                 .for_each(|(&b, o, p, vel)| {
                     let b = b as usize;

@@ -27,7 +27,11 @@ pub fn mul_transpose(r: &Mat3, v: &Vec3) -> Vec3 {
 /// a x b
 #[inline(always)]
 pub fn cross(a: &Vec3, b: &Vec3) -> Vec3 {
-    Vec3::new(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x)
+    Vec3::new(
+        a.y * b.z - a.z * b.y,
+        a.z * b.x - a.x * b.z,
+        a.x * b.y - a.y * b.x,
+    )
 }
 
 #[cfg(test)]

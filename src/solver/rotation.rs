@@ -27,7 +27,12 @@ fn cayley_half_angle(phi: f64) -> (f64, f64) {
 /// a const parameter so every index is known at compile time and the components stay
 /// in registers.)
 #[inline(always)]
-fn rotate_about_principal_axis<const K: usize>(q: &mut Quaternion<f64>, l: &mut Vec3, inv_inertia: &Vec3, h: f64) {
+fn rotate_about_principal_axis<const K: usize>(
+    q: &mut Quaternion<f64>,
+    l: &mut Vec3,
+    inv_inertia: &Vec3,
+    h: f64,
+) {
     let k = K;
     let phi = h * l[k] * inv_inertia[k];
     let (c, s) = cayley_half_angle(phi);
@@ -52,14 +57,26 @@ fn rotate_about_principal_axis<const K: usize>(q: &mut Quaternion<f64>, l: &mut 
 /// momentum `l` in principal axes and orientation `q` (principal axes to world).
 /// Renormalises `q` (round-off only: every factor is a unit quaternion).
 pub fn free_rotation(q: &mut Quaternion<f64>, l: &mut Vec3, inv_inertia: &Vec3, dt: f64) {
-    free_rotations(&[0], std::slice::from_mut(q), std::slice::from_mut(l), std::slice::from_ref(inv_inertia), dt);
+    free_rotations(
+        &[0],
+        std::slice::from_mut(q),
+        std::slice::from_mut(l),
+        std::slice::from_ref(inv_inertia),
+        dt,
+    );
 }
 
 /// `free_rotation` of many bodies at once (`bodies` indexes the slices). Each
 /// sub-rotation is a pass over all bodies: the passes have no dependency from one
 /// body to the next, so the divisions of different bodies overlap in the pipeline
 /// instead of waiting on each other.
-pub fn free_rotations(bodies: &[u32], q: &mut [Quaternion<f64>], l: &mut [Vec3], inv_inertia: &[Vec3], dt: f64) {
+pub fn free_rotations(
+    bodies: &[u32],
+    q: &mut [Quaternion<f64>],
+    l: &mut [Vec3],
+    inv_inertia: &[Vec3],
+    dt: f64,
+) {
     // The symmetric splitting R1(h/2) R2(h/2) R3(h) R2(h/2) R1(h/2).
     let h = 0.5 * dt;
     pass::<0>(bodies, q, l, inv_inertia, h);
@@ -74,7 +91,13 @@ pub fn free_rotations(bodies: &[u32], q: &mut [Quaternion<f64>], l: &mut [Vec3],
     }
 }
 
-fn pass<const K: usize>(bodies: &[u32], q: &mut [Quaternion<f64>], l: &mut [Vec3], inv_inertia: &[Vec3], h: f64) {
+fn pass<const K: usize>(
+    bodies: &[u32],
+    q: &mut [Quaternion<f64>],
+    l: &mut [Vec3],
+    inv_inertia: &[Vec3],
+    h: f64,
+) {
     for &b in bodies {
         let b = b as usize;
         rotate_about_principal_axis::<K>(&mut q[b], &mut l[b], &inv_inertia[b], h);
@@ -146,8 +169,16 @@ mod tests {
     #[test]
     fn batched_rotations_equal_single_ones_bit_for_bit() {
         let mut q = vec![Quaternion::identity(); 3];
-        let mut l = vec![Vec3::new(0.3, -1.0, 2.0), Vec3::new(1.0, 1.0, 1.0), Vec3::new(-2.0, 0.1, 0.5)];
-        let inv = vec![Vec3::new(1.0, 0.5, 0.25), Vec3::new(2.0, 3.0, 1.0), Vec3::new(1.0, 1.0, 1.5)];
+        let mut l = vec![
+            Vec3::new(0.3, -1.0, 2.0),
+            Vec3::new(1.0, 1.0, 1.0),
+            Vec3::new(-2.0, 0.1, 0.5),
+        ];
+        let inv = vec![
+            Vec3::new(1.0, 0.5, 0.25),
+            Vec3::new(2.0, 3.0, 1.0),
+            Vec3::new(1.0, 1.0, 1.5),
+        ];
         let (mut q1, mut l1) = (q.clone(), l.clone());
         free_rotations(&[0, 2], &mut q, &mut l, &inv, 0.01);
         for b in [0, 2] {

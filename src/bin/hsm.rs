@@ -1,0 +1,250 @@
+//! `hsm`: the analysis program. `hsm run DECK` reads and checks the whole deck, then
+//! integrates it and writes the listing, CSV time histories and plot file.
+//! Exit status: 0 success, 1 the run failed (unstable, or results could not be written;
+//! everything written so far is kept), 2 input errors (nothing is written).
+
+use clap::{Parser, Subcommand};
+use hsm::deck::{self, Loaded};
+use hsm::model::Model;
+use hsm::output::OutputFolder;
+use hsm::state::Summary;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::{Duration, Instant};
+
+#[derive(Parser)]
+#[command(
+    name = "hsm",
+    version,
+    about = "Head-spine crash model: rigid bodies, springs, explicit central difference"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Read, check and run a deck; write listing, CSV time histories and plot file.
+    Run {
+        /// The input deck (docs/deck-format.md).
+        deck: PathBuf,
+        /// Output folder (created). Default: <deck stem>.out in the current directory.
+        #[arg(short, long)]
+        output: Option<PathBuf>,
+        /// Worker threads for element loops of large models (0: one per core).
+        #[arg(long, default_value_t = 0)]
+        threads: usize,
+        /// No progress bar.
+        #[arg(short, long)]
+        quiet: bool,
+    },
+    /// Read and check a deck only: report every error and warning.
+    Check { deck: PathBuf },
+    /// Print the model summary: mass, centre of gravity, critical time step and the element that limits it.
+    Info { deck: PathBuf },
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match cli.command {
+        Command::Check { deck } => match load(&deck) {
+            Some(l) => {
+                println!(
+                    "{}: no errors, {} warning(s); {} bodies, {} secondary nodes, {} springs, {} curves",
+                    deck.display(),
+                    l.warnings.len(),
+                    l.model.bodies.len(),
+                    l.model.secondary_nodes.len(),
+                    l.model.springs.len(),
+                    l.model.curves.len()
+                );
+                ExitCode::SUCCESS
+            }
+            None => ExitCode::from(2),
+        },
+        Command::Info { deck } => match load(&deck) {
+            Some(l) => {
+                print!(
+                    "{}",
+                    summary_text(&l.model, &hsm::solver::summary(&l.model))
+                );
+                ExitCode::SUCCESS
+            }
+            None => ExitCode::from(2),
+        },
+        Command::Run {
+            deck,
+            output,
+            threads,
+            quiet,
+        } => {
+            let Some(l) = load(&deck) else {
+                return ExitCode::from(2);
+            };
+            if threads > 0 {
+                // Only fails if a pool exists already, which cannot happen here.
+                let _ = rayon::ThreadPoolBuilder::new()
+                    .num_threads(threads)
+                    .build_global();
+            }
+            run(&deck, output, &l.model, quiet)
+        }
+    }
+}
+
+/// Read and check the deck, printing every diagnostic to stderr.
+fn load(deck: &Path) -> Option<Loaded> {
+    match deck::read_file(deck) {
+        Ok(l) => {
+            for w in &l.warnings {
+                eprintln!("{w}");
+            }
+            Some(l)
+        }
+        Err(e) => {
+            eprintln!("{e}");
+            None
+        }
+    }
+}
+
+fn stem(deck: &Path) -> String {
+    deck.file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "hsm".into())
+}
+
+fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> ExitCode {
+    let stem = stem(deck);
+    let dir = output.unwrap_or_else(|| PathBuf::from(format!("{stem}.out")));
+    let mut folder = match OutputFolder::create(&dir, &stem) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("error: cannot create output folder {}: {e}", dir.display());
+            return ExitCode::from(1);
+        }
+    };
+    let mut bar = Progress::new(quiet);
+    let started = Instant::now();
+    let result = hsm::solver::run(model, &mut folder, &mut |step, steps| {
+        bar.update(step, steps)
+    });
+    bar.finish();
+    match result {
+        Ok(report) => {
+            let e = report.state.energies;
+            eprintln!(
+                "{}: {} steps of {:.4e} to t = {:.6e} in {:.2} s; energy balance error {:.3e}; results in {}",
+                deck.display(),
+                report.state.step,
+                report.summary.time_step.used,
+                report.state.time,
+                started.elapsed().as_secs_f64(),
+                e.balance_error,
+                dir.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!(
+                "error: {e}\nresults written up to the failure are kept in {}",
+                dir.display()
+            );
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// A progress bar on stderr, only on a terminal, outside CI, and only once a run has taken a second.
+struct Progress {
+    enabled: bool,
+    started: Instant,
+    bar: Option<indicatif::ProgressBar>,
+}
+
+impl Progress {
+    fn new(quiet: bool) -> Self {
+        let enabled = !quiet && std::io::stderr().is_terminal() && std::env::var_os("CI").is_none();
+        Progress {
+            enabled,
+            started: Instant::now(),
+            bar: None,
+        }
+    }
+
+    fn update(&mut self, step: u64, steps: u64) {
+        if !self.enabled || self.started.elapsed() < Duration::from_secs(1) {
+            return;
+        }
+        let bar = self.bar.get_or_insert_with(|| {
+            let b = indicatif::ProgressBar::new(steps);
+            if let Ok(style) =
+                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {eta} left")
+            {
+                b.set_style(style);
+            }
+            b
+        });
+        bar.set_position(step);
+    }
+
+    fn finish(&mut self) {
+        if let Some(b) = self.bar.take() {
+            b.finish_and_clear();
+        }
+    }
+}
+
+fn summary_text(model: &Model, s: &Summary) -> String {
+    let u = &model.units;
+    let ts = &s.time_step;
+    let limiting = match ts.limiting_spring {
+        Some(i) => {
+            let sp = &model.springs[i];
+            format!(
+                "spring {} (nodes {} - {})",
+                sp.id,
+                model.node_id(sp.nodes[0]),
+                model.node_id(sp.nodes[1])
+            )
+        }
+        None => "none (no elements)".into(),
+    };
+    let c = s.centre_of_gravity;
+    format!(
+        "{title}\n\
+         bodies {nb} ({free} free, {cons} constrained), secondary nodes {nn}, springs {ns}, curves {nc}\n\
+         total mass                      {mass:.6e} [{mu}]\n\
+         centre of gravity               ({cx:.6e}, {cy:.6e}, {cz:.6e}) [{lu}]\n\
+         critical time step (model)      {sys:.6e} [{tu}]\n\
+         smallest element estimate       {el:.6e} [{tu}] at {limiting}\n\
+         time step used                  {used:.6e} [{tu}] ({from})\n\
+         steps to end time {end:.6e}     {steps}\n",
+        title = model.title,
+        nb = model.bodies.len(),
+        free = s.free_bodies,
+        cons = s.constrained_bodies,
+        nn = model.secondary_nodes.len(),
+        ns = model.springs.len(),
+        nc = model.curves.len(),
+        mass = s.total_mass,
+        mu = u.mass,
+        cx = c.x,
+        cy = c.y,
+        cz = c.z,
+        lu = u.length,
+        sys = ts.system,
+        el = ts.element,
+        tu = u.time,
+        used = ts.used,
+        from = if ts.from_deck {
+            "from the deck"
+        } else {
+            "DTFRAC x critical estimate"
+        },
+        end = model.solution.end_time,
+        steps = s.steps,
+    )
+}
