@@ -193,6 +193,22 @@ impl<'m> CentralDifference<'m> {
         s
     }
 
+    /// Moves every body rigidly from its configuration at t = 0 (rotation `r` about the
+    /// origin, then translation `c`) with the rigid velocity field of linear velocity `v`
+    /// at the origin and angular velocity `w`, and evaluates the forces there. A
+    /// verification aid: element forces must vanish under any rigid motion.
+    pub fn impose_rigid_motion(&mut self, r: &UnitQuaternion<f64>, c: &Vec3, v: &Vec3, w: &Vec3) {
+        for b in 0..self.x.len() {
+            self.x[b] = r * self.x0[b] + c;
+            self.q[b] = r.quaternion() * self.q0[b];
+            self.rot[b] = rotation_matrix(&self.q[b]);
+            self.v_pred[b] = v + w.cross(&self.x[b]);
+            self.omega_pred[b] = *w;
+        }
+        self.point_kinematics();
+        self.element_forces();
+    }
+
     /// Run element loops on rayon's pool regardless of the model's threshold (tests, benchmarks).
     pub fn set_parallel(&mut self, parallel: bool) {
         self.parallel = parallel;

@@ -70,7 +70,7 @@ pub fn summary(model: &Model) -> Summary {
 
 /// Steps to reach `end` (the last step ends on or after it).
 pub fn steps_for(end: f64, dt: f64) -> u64 {
-    if !(dt > 0.0) || !dt.is_finite() {
+    if dt.is_nan() || dt <= 0.0 || !dt.is_finite() {
         return 0;
     }
     (end / dt - 1e-9).ceil().max(0.0) as u64
@@ -84,7 +84,7 @@ struct Schedule {
 
 impl Schedule {
     fn due(&mut self, t: f64, dt: f64) -> bool {
-        if !(self.interval > 0.0) {
+        if self.interval.is_nan() || self.interval <= 0.0 {
             return false;
         }
         // Due on the first step whose time reaches the next multiple (within a step's round-off).
@@ -150,13 +150,11 @@ pub fn run(
                 plot: true,
             };
         }
-        let check = due.csv || due.print || due.plot || cd.step % CHECK_EVERY == 0;
-        if check {
-            if let Some(message) = instability(&cd, &summary, &mut largest_energy) {
-                termination = Termination::Failed(message);
-                cd.fill_state(&mut state);
-                break;
-            }
+        let check = due.csv || due.print || due.plot || cd.step.is_multiple_of(CHECK_EVERY);
+        if let Some(message) = check.then(|| instability(&cd, &summary, &mut largest_energy)).flatten() {
+            termination = Termination::Failed(message);
+            cd.fill_state(&mut state);
+            break;
         }
         if due.csv || due.print || due.plot {
             cd.fill_state(&mut state);
@@ -165,7 +163,7 @@ pub fn run(
         if last {
             break;
         }
-        if cd.step % progress_every == 0 {
+        if cd.step.is_multiple_of(progress_every) {
             progress(cd.step, steps);
         }
         cd.step();
@@ -179,45 +177,41 @@ pub fn run(
 }
 
 /// A message when the run has gone unstable: non-finite values, or an energy balance
-/// error beyond `ENERGY_TOLERANCE` of the largest energy seen.
+/// error beyond `ENERGY_TOLERANCE` of the largest energy seen. Nothing is formatted
+/// (or allocated) unless the run has failed.
 fn instability(cd: &CentralDifference, summary: &Summary, largest: &mut f64) -> Option<String> {
-    let model_ids = |b: usize| cd_body_id(cd, b);
     let t = cd.time();
-    let est = &summary.time_step;
-    let estimate = format!(
-        "time step {:.4e} (critical estimate {:.4e}, smallest element estimate {:.4e})",
-        est.used, est.system, est.element
-    );
-    let spring = cd
-        .most_strained_spring()
-        .map(|i| format!(", most strained spring {}", cd_spring_id(cd, i)))
-        .unwrap_or_default();
+    let describe = |what: String| {
+        let est = &summary.time_step;
+        let spring = cd
+            .most_strained_spring()
+            .map(|i| format!("; most strained spring {}", cd_spring_id(cd, i)))
+            .unwrap_or_default();
+        format!(
+            "run unstable at t = {t:.6e}: {what}{spring}; time step {:.4e} (critical estimate {:.4e}, \
+             smallest element estimate {:.4e}). Reduce the time step or check the element stiffnesses.",
+            est.used, est.system, est.element
+        )
+    };
     if let Some(b) = cd.first_non_finite_body() {
-        return Some(format!(
-            "run unstable at t = {t:.6e}: body (primary node) {} has a non-finite position or velocity{spring}; {estimate}. \
-             Reduce the time step or check the element stiffnesses.",
-            model_ids(b)
-        ));
+        return Some(describe(format!(
+            "body (primary node) {} has a non-finite position or velocity",
+            cd_body_id(cd, b)
+        )));
     }
     let e = cd.energies();
-    let magnitude = e.kinetic.abs()
-        + e.internal.abs()
-        + e.damping.abs()
-        + e.external_work.abs()
-        + e.reaction_work.abs();
+    let magnitude = e.kinetic.abs() + e.internal.abs() + e.damping.abs() + e.external_work.abs() + e.reaction_work.abs();
     *largest = largest.max(magnitude);
     if *largest > 0.0 && e.balance_error.abs() > ENERGY_TOLERANCE * *largest {
-        let b = (0..cd.v.len())
-            .max_by(|&i, &j| cd.v[i].norm().total_cmp(&cd.v[j].norm()))
-            .unwrap_or(0);
-        return Some(format!(
-            "run unstable at t = {t:.6e}: energy balance error {:.4e} exceeds {} of the largest energy {:.4e} \
-             (energy grows without external work); fastest body {}{spring}; {estimate}. Reduce the time step.",
+        let b = (0..cd.v.len()).max_by(|&i, &j| cd.v[i].norm().total_cmp(&cd.v[j].norm())).unwrap_or(0);
+        return Some(describe(format!(
+            "energy balance error {:.4e} exceeds {} of the largest energy {:.4e} (energy grows without \
+             external work); fastest body {}",
             e.balance_error,
             ENERGY_TOLERANCE,
             *largest,
-            model_ids(b)
-        ));
+            cd_body_id(cd, b)
+        )));
     }
     None
 }

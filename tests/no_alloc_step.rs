@@ -1,0 +1,87 @@
+//! The time loop allocates nothing: a counting global allocator sees no allocation
+//! during steps of the explicit solver, serial or with the parallel element loops.
+
+use hsm::builder::hexapod_chain;
+use hsm::solver::CentralDifference;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+struct Counting;
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        unsafe { System.alloc(layout) }
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        unsafe { System.dealloc(ptr, layout) }
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn time_loop_allocates_nothing_serial_or_parallel() {
+    let model = hexapod_chain(8, 1e-5, 101);
+    let mut s = CentralDifference::new(&model, 1e-5);
+    let mut state = s.new_state();
+    s.step();
+    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    for _ in 0..2000 {
+        s.step();
+    }
+    s.fill_state(&mut state);
+    let _ = s.energies();
+    let serial = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    assert_eq!(serial, 0, "serial steps allocated {serial} times");
+
+    // The parallel element loops, once the pool runs. (One test function: the counter
+    // is global, and tests run side by side would count each other.)
+    let model = hexapod_chain(24, 1e-5, 101);
+    let mut s = CentralDifference::new(&model, 1e-5);
+    s.set_parallel(true);
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    pool.install(|| {
+        for _ in 0..10 {
+            s.step();
+        }
+        let before = ALLOCATIONS.load(Ordering::SeqCst);
+        for _ in 0..2000 {
+            s.step();
+        }
+        let n = ALLOCATIONS.load(Ordering::SeqCst) - before;
+        assert_eq!(n, 0, "parallel steps allocated {n} times");
+    });
+
+    // The whole run loop (output scheduling, instability checks, snapshots) between the
+    // first record and the finish, with a sink that itself allocates nothing.
+    struct Probe {
+        at_first_record: Option<usize>,
+        at_finish: usize,
+        records: usize,
+    }
+    impl hsm::output::ResultSink for Probe {
+        fn begin(&mut self, _: &hsm::model::Model, _: &hsm::state::Summary) -> std::io::Result<()> {
+            Ok(())
+        }
+        fn record(&mut self, _: &hsm::state::State, _: hsm::state::Due) -> std::io::Result<()> {
+            self.records += 1;
+            if self.at_first_record.is_none() {
+                self.at_first_record = Some(ALLOCATIONS.load(Ordering::SeqCst));
+            }
+            Ok(())
+        }
+        fn finish(&mut self, _: &hsm::state::State, _: &hsm::state::Termination) -> std::io::Result<()> {
+            self.at_finish = ALLOCATIONS.load(Ordering::SeqCst);
+            Ok(())
+        }
+    }
+    let model = hexapod_chain(8, 1e-5, 101);
+    let mut probe = Probe { at_first_record: None, at_finish: 0, records: 0 };
+    hsm::solver::run(&model, &mut probe, &mut |_, _| {}).unwrap();
+    assert!(probe.records > 500);
+    let n = probe.at_finish - probe.at_first_record.unwrap();
+    assert_eq!(n, 0, "the run loop allocated {n} times");
+}
