@@ -60,8 +60,14 @@ fn criterion_steps(c: &mut Criterion) {
 }
 
 fn main() {
-    let table_only = std::env::args().any(|a| a == "table");
-    peer_table();
+    // `cargo bench` passes --bench; `cargo test --all-targets` does not, and then the
+    // benchmark only checks that it runs (criterion's test mode, no table).
+    let args: Vec<String> = std::env::args().collect();
+    let benchmarking = args.iter().any(|a| a == "--bench");
+    let table_only = args.iter().any(|a| a == "table");
+    if benchmarking {
+        peer_table();
+    }
     if !table_only {
         let mut c = Criterion::default().configure_from_args();
         criterion_steps(&mut c);

@@ -9,7 +9,9 @@ fn hsm() -> Command {
 }
 
 fn deck(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("decks").join(name)
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("decks")
+        .join(name)
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -21,9 +23,22 @@ fn scratch(name: &str) -> PathBuf {
 #[test]
 fn run_writes_listing_csv_and_plot_file_with_the_last_row_at_the_end_time() {
     let out = scratch("run");
-    let st = hsm().args(["run", "-q"]).arg(deck("dri_step.hsm")).arg("-o").arg(&out).status().unwrap();
+    let st = hsm()
+        .args(["run", "-q"])
+        .arg(deck("dri_step.hsm"))
+        .arg("-o")
+        .arg(&out)
+        .status()
+        .unwrap();
     assert!(st.success());
-    for f in ["dri_step.lst", "dri_step.hsp", "bodies.csv", "nodes.csv", "springs.csv", "energies.csv"] {
+    for f in [
+        "dri_step.lst",
+        "dri_step.hsp",
+        "bodies.csv",
+        "nodes.csv",
+        "springs.csv",
+        "energies.csv",
+    ] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     let csv = std::fs::read_to_string(out.join("springs.csv")).unwrap();
@@ -38,12 +53,25 @@ fn run_writes_listing_csv_and_plot_file_with_the_last_row_at_the_end_time() {
 fn input_errors_exit_2_and_write_nothing() {
     let out = scratch("bad");
     let bad = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/decks/malformed");
-    let first = std::fs::read_dir(&bad).unwrap().map(|e| e.unwrap().path()).min().unwrap();
-    let o = hsm().arg("run").arg(&first).arg("-o").arg(&out).output().unwrap();
+    let first = std::fs::read_dir(&bad)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .min()
+        .unwrap();
+    let o = hsm()
+        .arg("run")
+        .arg(&first)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("error[E"), "stderr: {err}");
-    assert!(err.contains(&format!("{}:", first.display())), "no file:line:column in {err}");
+    assert!(
+        err.contains(&format!("{}:", first.display())),
+        "no file:line:column in {err}"
+    );
     assert!(!out.exists(), "an input error created the output folder");
     let o = hsm().arg("check").arg(&first).output().unwrap();
     assert_eq!(o.status.code(), Some(2));
@@ -53,14 +81,23 @@ fn input_errors_exit_2_and_write_nothing() {
 fn unstable_run_exits_1_names_time_element_and_estimate_and_keeps_results() {
     // The DRI deck with a step just above its critical step (3.03e-2 s, from `hsm info`).
     let text = std::fs::read_to_string(deck("dri_step.hsm")).unwrap();
-    let line = text.lines().find(|l| l.trim_start().starts_with("0.3") && l.contains("1E-5")).expect("control card");
+    let line = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("0.3") && l.contains("1E-5"))
+        .expect("control card");
     let text = text.replacen(line, &line.replacen("      1E-5", "     0.032", 1), 1);
     let dir = scratch("unstable");
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("unstable.hsm");
     std::fs::write(&path, text).unwrap();
     let out = dir.join("out");
-    let o = hsm().args(["run", "-q"]).arg(&path).arg("-o").arg(&out).output().unwrap();
+    let o = hsm()
+        .args(["run", "-q"])
+        .arg(&path)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("run unstable at t = "), "{err}");
@@ -76,18 +113,31 @@ fn unstable_run_exits_1_names_time_element_and_estimate_and_keeps_results() {
 
 #[test]
 fn info_names_the_limiting_spring_and_check_accepts_a_good_deck() {
-    let o = hsm().arg("info").arg(deck("chain_n8.hsm")).output().unwrap();
+    let o = hsm()
+        .arg("info")
+        .arg(deck("chain_n8.hsm"))
+        .output()
+        .unwrap();
     assert!(o.status.success());
     let text = String::from_utf8_lossy(&o.stdout);
     assert!(text.contains("smallest element estimate"));
     assert!(text.contains("at spring "));
-    let o = hsm().arg("check").arg(deck("chain_n8.hsm")).output().unwrap();
+    let o = hsm()
+        .arg("check")
+        .arg(deck("chain_n8.hsm"))
+        .output()
+        .unwrap();
     assert!(o.status.success());
 }
 
 #[test]
 fn every_command_has_help() {
-    for cmd in [vec!["--help"], vec!["run", "--help"], vec!["check", "--help"], vec!["info", "--help"]] {
+    for cmd in [
+        vec!["--help"],
+        vec!["run", "--help"],
+        vec!["check", "--help"],
+        vec!["info", "--help"],
+    ] {
         let o = hsm().args(&cmd).output().unwrap();
         assert!(o.status.success(), "{cmd:?}");
         assert!(String::from_utf8_lossy(&o.stdout).contains("Usage"));

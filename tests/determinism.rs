@@ -22,7 +22,10 @@ fn run(parallel: bool, steps: usize) -> hsm::state::State {
 fn parallel_element_loops_equal_serial_bit_for_bit() {
     let serial = run(false, 5000);
     for threads in [2, 3] {
-        let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
         let parallel = pool.install(|| run(true, 5000));
         // PartialEq on f64 fields: every value identical (and none NaN, or this would fail).
         assert!(serial == parallel, "{threads} threads differ from one");

@@ -12,7 +12,9 @@ use std::path::Path;
 
 /// DRI of a shipped deck, and the largest relative energy balance error along the run.
 fn dri_of(deck: &str) -> (f64, f64) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("decks").join(deck);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("decks")
+        .join(deck);
     let model = read_file(&path).unwrap_or_else(|e| panic!("{e}")).model;
     let omega2 = match model.springs[0].law {
         hsm::model::SpringLaw::Linear { stiffness } => stiffness / model.bodies[1].mass,
@@ -33,13 +35,18 @@ fn dri_of(deck: &str) -> (f64, f64) {
             worst_balance = worst_balance.max(e.balance_error.abs() / scale);
         }
     }
-    (omega2 * max_compression / model.solution.g_unit, worst_balance)
+    (
+        omega2 * max_compression / model.solution.g_unit,
+        worst_balance,
+    )
 }
 
 fn assert_dri(deck: &str, expected: f64) {
     let (dri, balance) = dri_of(deck);
     let rel = (dri - expected).abs() / expected;
-    eprintln!("{deck}: DRI {dri:.5} against {expected:.5} ({rel:.2e} relative); energy balance {balance:.2e}");
+    eprintln!(
+        "{deck}: DRI {dri:.5} against {expected:.5} ({rel:.2e} relative); energy balance {balance:.2e}"
+    );
     assert!(rel < 1e-3, "{deck}: DRI {dri} against {expected}");
     assert!(balance < 1e-4, "{deck}: energy balance error {balance:e}");
 }

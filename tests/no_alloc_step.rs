@@ -42,7 +42,10 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
     let model = hexapod_chain(24, 1e-5, 101);
     let mut s = CentralDifference::new(&model, 1e-5);
     s.set_parallel(true);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(2).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
     pool.install(|| {
         for _ in 0..10 {
             s.step();
@@ -73,13 +76,21 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
             }
             Ok(())
         }
-        fn finish(&mut self, _: &hsm::state::State, _: &hsm::state::Termination) -> std::io::Result<()> {
+        fn finish(
+            &mut self,
+            _: &hsm::state::State,
+            _: &hsm::state::Termination,
+        ) -> std::io::Result<()> {
             self.at_finish = ALLOCATIONS.load(Ordering::SeqCst);
             Ok(())
         }
     }
     let model = hexapod_chain(8, 1e-5, 101);
-    let mut probe = Probe { at_first_record: None, at_finish: 0, records: 0 };
+    let mut probe = Probe {
+        at_first_record: None,
+        at_finish: 0,
+        records: 0,
+    };
     hsm::solver::run(&model, &mut probe, &mut |_, _| {}).unwrap();
     assert!(probe.records > 500);
     let n = probe.at_finish - probe.at_first_record.unwrap();

@@ -3,7 +3,9 @@
 //! pendulum, invariance under rigid motion, and the reaction of a prescribed
 //! acceleration equal to total mass times acceleration.
 
-use hsm::analytic::{fixed_free_chain_frequencies, fixed_free_chain_mode, pendulum_period, two_mass_frequency};
+use hsm::analytic::{
+    fixed_free_chain_frequencies, fixed_free_chain_mode, pendulum_period, two_mass_frequency,
+};
 use hsm::builder::ModelBuilder;
 use hsm::model::{Extrapolation, Mat3, MotionKind, NodeRef, Vec3};
 use hsm::solver::CentralDifference;
@@ -85,8 +87,14 @@ fn two_body_chain_frequency() {
     }
     let omega = 2.0 * std::f64::consts::PI / mean_period(&samples);
     let exact = two_mass_frequency(k, m1, m2);
-    eprintln!("two bodies: omega {omega:.8} against {exact:.8} ({:.2e})", (omega - exact).abs() / exact);
-    assert!((omega - exact).abs() / exact < 1e-5, "omega {omega} against {exact}");
+    eprintln!(
+        "two bodies: omega {omega:.8} against {exact:.8} ({:.2e})",
+        (omega - exact).abs() / exact
+    );
+    assert!(
+        (omega - exact).abs() / exact < 1e-5,
+        "omega {omega} against {exact}"
+    );
 }
 
 /// Fixed-free chain of three equal masses: each of the three modes, excited alone by
@@ -102,7 +110,11 @@ fn three_body_chain_frequencies() {
         mb.model.bodies[wall].fixed = [true; 6];
         let mut prev = NodeRef::Primary(wall);
         for (i, phi) in shape.iter().enumerate() {
-            let b = mb.body(Vec3::new(0.0, 0.0, 0.1 * (i + 1) as f64), m, inertia(1.0, 1.0, 1.0));
+            let b = mb.body(
+                Vec3::new(0.0, 0.0, 0.1 * (i + 1) as f64),
+                m,
+                inertia(1.0, 1.0, 1.0),
+            );
             mb.model.bodies[b].velocity = Vec3::new(0.0, 0.0, 1e-3 * phi);
             mb.spring(prev, NodeRef::Primary(b), k, 0.0);
             prev = NodeRef::Primary(b);
@@ -115,8 +127,16 @@ fn three_body_chain_frequencies() {
             samples.push((s.time(), s.x[1].z - 0.1));
         }
         let w = 2.0 * std::f64::consts::PI / mean_period(&samples);
-        eprintln!("three bodies, mode {}: omega {w:.8} against {w_exact:.8} ({:.2e})", j + 1, (w - w_exact).abs() / w_exact);
-        assert!((w - w_exact).abs() / w_exact < 1e-4, "mode {}: omega {w} against {w_exact}", j + 1);
+        eprintln!(
+            "three bodies, mode {}: omega {w:.8} against {w_exact:.8} ({:.2e})",
+            j + 1,
+            (w - w_exact).abs() / w_exact
+        );
+        assert!(
+            (w - w_exact).abs() / w_exact < 1e-4,
+            "mode {}: omega {w} against {w_exact}",
+            j + 1
+        );
     }
 }
 
@@ -130,7 +150,11 @@ fn pendulum_at_30_degrees_has_the_exact_period() {
     let support = mb.body(Vec3::new(-0.2, 0.0, 0.5), 10.0, inertia(1.0, 1.0, 1.0));
     mb.model.bodies[support].fixed = [true; 6];
     let pivot = mb.node(support, Vec3::zeros());
-    let bob = mb.body(Vec3::new(l * theta0.sin(), 0.0, -l * theta0.cos()), 1.0, inertia(1e-3, 1e-3, 1e-3));
+    let bob = mb.body(
+        Vec3::new(l * theta0.sin(), 0.0, -l * theta0.cos()),
+        1.0,
+        inertia(1e-3, 1e-3, 1e-3),
+    );
     // Stiff enough that the stretch under the largest tension (~1.5 m g) is ~1e-6 of l.
     mb.spring(pivot, NodeRef::Primary(bob), 1.5e7, 0.0);
     let model = mb.build();
@@ -142,8 +166,14 @@ fn pendulum_at_30_degrees_has_the_exact_period() {
     }
     let period = mean_period(&samples);
     let exact = pendulum_period(l, g, theta0);
-    eprintln!("pendulum: period {period:.8} against {exact:.8} ({:.2e})", (period - exact).abs() / exact);
-    assert!((period - exact).abs() / exact < 1e-4, "period {period} against {exact}");
+    eprintln!(
+        "pendulum: period {period:.8} against {exact:.8} ({:.2e})",
+        (period - exact).abs() / exact
+    );
+    assert!(
+        (period - exact).abs() / exact < 1e-4,
+        "period {period} against {exact}"
+    );
 }
 
 /// Objectivity of the spring: any rigid motion of the whole assembly (rotations through
@@ -152,12 +182,25 @@ fn pendulum_at_30_degrees_has_the_exact_period() {
 fn rigid_motion_of_an_assembly_gives_zero_spring_force() {
     let model = hsm::builder::hexapod_chain(3, 1e-5, 11);
     let mut s = CentralDifference::new(&model, 1e-5);
-    for (axis, angle) in [(Vec3::new(1.0, 2.0, 3.0), 0.5), (Vec3::new(-1.0, 0.3, 0.2), 1.0), (Vec3::z(), 1.0)] {
+    for (axis, angle) in [
+        (Vec3::new(1.0, 2.0, 3.0), 0.5),
+        (Vec3::new(-1.0, 0.3, 0.2), 1.0),
+        (Vec3::z(), 1.0),
+    ] {
         let r = UnitQuaternion::from_scaled_axis(axis.normalize() * angle * std::f64::consts::PI);
-        s.impose_rigid_motion(&r, &Vec3::new(0.3, -2.0, 1.0), &Vec3::new(1.0, 2.0, -3.0), &(5.0 * axis.normalize()));
+        s.impose_rigid_motion(
+            &r,
+            &Vec3::new(0.3, -2.0, 1.0),
+            &Vec3::new(1.0, 2.0, -3.0),
+            &(5.0 * axis.normalize()),
+        );
         for (i, o) in s.spring_out.iter().enumerate() {
             // k L0 is 3.6e3 N: forces must vanish to round-off of it.
-            assert!(o.force.abs() < 1e-8, "spring {i}: force {} after a rigid motion", o.force);
+            assert!(
+                o.force.abs() < 1e-8,
+                "spring {i}: force {} after a rigid motion",
+                o.force
+            );
         }
     }
 }
@@ -172,7 +215,11 @@ fn prescribed_acceleration_reaction_is_total_mass_times_acceleration() {
     let masses = [2.0, 0.7, 1.1, 0.4];
     let mut prev = None;
     for (i, &m) in masses.iter().enumerate() {
-        let b = mb.body(Vec3::new(0.0, 0.0, 0.1 * i as f64), m, inertia(0.01, 0.01, 0.01));
+        let b = mb.body(
+            Vec3::new(0.0, 0.0, 0.1 * i as f64),
+            m,
+            inertia(0.01, 0.01, 0.01),
+        );
         mb.model.bodies[b].fixed = [true, true, false, true, true, true];
         if let Some(p) = prev {
             // Heavily damped stiff springs: the chain becomes rigid within a few ms.
@@ -189,7 +236,11 @@ fn prescribed_acceleration_reaction_is_total_mass_times_acceleration() {
     }
     let total: f64 = masses.iter().sum();
     let reaction = s.reaction_force[0].z;
-    assert!((reaction - total * a).abs() / (total * a) < 1e-6, "reaction {reaction} against {}", total * a);
+    assert!(
+        (reaction - total * a).abs() / (total * a) < 1e-6,
+        "reaction {reaction} against {}",
+        total * a
+    );
     // The base itself follows the prescription exactly: v = A t.
     assert!((s.v[0].z - a * s.time()).abs() < 1e-9);
 }

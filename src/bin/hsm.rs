@@ -197,6 +197,18 @@ impl Progress {
     }
 }
 
+/// 1.234560E+02, the listing's style of number.
+fn e(x: f64) -> String {
+    let t = format!("{x:.6E}");
+    match t.split_once('E') {
+        Some((m, exp)) => match exp.parse::<i32>() {
+            Ok(k) => format!("{m}E{}{:02}", if k < 0 { '-' } else { '+' }, k.abs()),
+            Err(_) => t,
+        },
+        None => t, // inf, NaN
+    }
+}
+
 fn summary_text(model: &Model, s: &Summary) -> String {
     let u = &model.units;
     let ts = &s.time_step;
@@ -216,12 +228,12 @@ fn summary_text(model: &Model, s: &Summary) -> String {
     format!(
         "{title}\n\
          bodies {nb} ({free} free, {cons} constrained), secondary nodes {nn}, springs {ns}, curves {nc}\n\
-         total mass                      {mass:.6e} [{mu}]\n\
-         centre of gravity               ({cx:.6e}, {cy:.6e}, {cz:.6e}) [{lu}]\n\
-         critical time step (model)      {sys:.6e} [{tu}]\n\
-         smallest element estimate       {el:.6e} [{tu}] at {limiting}\n\
-         time step used                  {used:.6e} [{tu}] ({from})\n\
-         steps to end time {end:.6e}     {steps}\n",
+         total mass                      {mass} [{mu}]\n\
+         centre of gravity               ({cx}, {cy}, {cz}) [{lu}]\n\
+         critical time step (model)      {sys} [{tu}]\n\
+         smallest element estimate       {el} [{tu}] at {limiting}\n\
+         time step used                  {used} [{tu}] ({from})\n\
+         steps to end time {end}    {steps}\n",
         title = model.title,
         nb = model.bodies.len(),
         free = s.free_bodies,
@@ -229,22 +241,22 @@ fn summary_text(model: &Model, s: &Summary) -> String {
         nn = model.secondary_nodes.len(),
         ns = model.springs.len(),
         nc = model.curves.len(),
-        mass = s.total_mass,
+        mass = e(s.total_mass),
         mu = u.mass,
-        cx = c.x,
-        cy = c.y,
-        cz = c.z,
+        cx = e(c.x),
+        cy = e(c.y),
+        cz = e(c.z),
         lu = u.length,
-        sys = ts.system,
-        el = ts.element,
+        sys = e(ts.system),
+        el = e(ts.element),
         tu = u.time,
-        used = ts.used,
+        used = e(ts.used),
         from = if ts.from_deck {
             "from the deck"
         } else {
             "DTFRAC x critical estimate"
         },
-        end = model.solution.end_time,
+        end = e(model.solution.end_time),
         steps = s.steps,
     )
 }

@@ -30,84 +30,88 @@ pub struct SpringOut {
     pub force_vector: Vec3,
 }
 
+/// One spring as the loop reads it: everything in one record, so a spring costs one
+/// stream of memory, not six.
+#[derive(Debug, Clone, Copy)]
+pub struct SpringParams {
+    /// Point indices (see `solver::points`) of the two ends.
+    pub ends: [u32; 2],
+    pub law: Law,
+    pub action: SpringAction,
+    pub damping: f64,
+    pub free_length: f64,
+    pub slack: f64,
+}
+
 /// All springs of a model, stored together.
 #[derive(Debug, Clone)]
 pub struct SpringGroup {
-    /// Point indices (see `solver::points`) of the two ends.
-    pub ends: Vec<[u32; 2]>,
-    pub law: Vec<Law>,
-    pub action: Vec<SpringAction>,
-    pub damping: Vec<f64>,
-    pub free_length: Vec<f64>,
-    pub slack: Vec<f64>,
+    pub params: Vec<SpringParams>,
 }
 
 impl SpringGroup {
     pub fn new(model: &Model, point_of: impl Fn(crate::model::NodeRef) -> usize) -> Self {
-        let n = model.springs.len();
-        let mut g = SpringGroup {
-            ends: Vec::with_capacity(n),
-            law: Vec::with_capacity(n),
-            action: Vec::with_capacity(n),
-            damping: Vec::with_capacity(n),
-            free_length: Vec::with_capacity(n),
-            slack: Vec::with_capacity(n),
-        };
-        for s in &model.springs {
-            g.ends
-                .push([point_of(s.nodes[0]) as u32, point_of(s.nodes[1]) as u32]);
-            g.law.push(law_of(s));
-            g.action.push(s.action);
-            g.damping.push(s.damping);
-            g.free_length.push(s.free_length);
-            g.slack.push(s.slack);
-        }
-        g
+        let params = model
+            .springs
+            .iter()
+            .map(|s| SpringParams {
+                ends: [point_of(s.nodes[0]) as u32, point_of(s.nodes[1]) as u32],
+                law: law_of(s),
+                action: s.action,
+                damping: s.damping,
+                free_length: s.free_length,
+                slack: s.slack,
+            })
+            .collect();
+        SpringGroup { params }
     }
 
     pub fn len(&self) -> usize {
-        self.ends.len()
+        self.params.len()
     }
 
     pub fn is_empty(&self) -> bool {
-        self.ends.is_empty()
+        self.params.is_empty()
     }
 
     /// Force of spring `i` from the current point positions and velocities.
     #[inline(always)]
     pub fn evaluate(&self, i: usize, pos: &[Vec3], vel: &[Vec3], curves: &[Curve]) -> SpringOut {
-        let [a, b] = self.ends[i];
+        let p = &self.params[i];
+        let [a, b] = p.ends;
         let (a, b) = (a as usize, b as usize);
         let d = pos[b] - pos[a];
         let length = d.norm();
         // A zero length leaves the direction undefined; the force is then taken as zero
         // (the reader refuses zero initial lengths, so this only arises mid-run).
-        let u = if length > 0.0 {
-            d / length
-        } else {
-            Vec3::zeros()
-        };
+        let inv = if length > 0.0 { 1.0 / length } else { 0.0 };
+        let u = d * inv;
         let rate = u.dot(&(vel[b] - vel[a]));
-        let e = length - self.free_length[i];
-        let c = self.damping[i];
-        let (force, damping_force) = match self.action[i] {
-            SpringAction::Both => {
+        let e = length - p.free_length;
+        let c = p.damping;
+        let (force, damping_force) = match (p.action, p.law) {
+            // The common case first, without a branch on the law.
+            (SpringAction::Both, Law::Linear(k)) => {
                 let fd = c * rate;
-                (elastic(self.law[i], e, curves) + fd, fd)
+                (k * e + fd, fd)
             }
-            SpringAction::TensionOnly => {
-                let ee = e - self.slack[i];
+            (SpringAction::Both, law) => {
+                let fd = c * rate;
+                (elastic(law, e, curves) + fd, fd)
+            }
+            (SpringAction::TensionOnly, law) => {
+                let ee = e - p.slack;
                 if ee > 0.0 {
-                    let fs = elastic(self.law[i], ee, curves);
+                    let fs = elastic(law, ee, curves);
                     let f = (fs + c * rate).max(0.0);
                     (f, f - fs)
                 } else {
                     (0.0, 0.0)
                 }
             }
-            SpringAction::CompressionOnly => {
+            (SpringAction::CompressionOnly, law) => {
                 if e < 0.0 {
-                    let fs = elastic(self.law[i], e, curves);
+                    let fs = elastic(law, e, curves);
                     let f = (fs + c * rate).min(0.0);
                     (f, f - fs)
                 } else {
@@ -126,13 +130,14 @@ impl SpringGroup {
 
     /// Strain energy of spring `i` at the length of its evaluation `o`.
     pub fn energy(&self, i: usize, o: &SpringOut, curves: &[Curve]) -> f64 {
-        let e = o.length - self.free_length[i];
-        let e = match self.action[i] {
+        let p = &self.params[i];
+        let e = o.length - p.free_length;
+        let e = match p.action {
             SpringAction::Both => e,
-            SpringAction::TensionOnly => (e - self.slack[i]).max(0.0),
+            SpringAction::TensionOnly => (e - p.slack).max(0.0),
             SpringAction::CompressionOnly => e.min(0.0),
         };
-        match self.law[i] {
+        match p.law {
             Law::Linear(k) => 0.5 * k * e * e,
             Law::Tabulated { curve, scale } => scale * curves[curve].integral_from_zero(e),
         }
@@ -142,7 +147,7 @@ impl SpringGroup {
     pub fn state(&self, i: usize, o: &SpringOut, curves: &[Curve]) -> SpringState {
         SpringState {
             length: o.length,
-            elongation: o.length - self.free_length[i],
+            elongation: o.length - self.params[i].free_length,
             rate: o.rate,
             force: o.force,
             damping_force: o.damping_force,
@@ -152,7 +157,7 @@ impl SpringGroup {
 
     /// Largest stiffness the law can show (for the time-step estimate).
     pub fn max_stiffness(&self, i: usize, curves: &[Curve]) -> f64 {
-        match self.law[i] {
+        match self.params[i].law {
             Law::Linear(k) => k,
             Law::Tabulated { curve, scale } => scale.abs() * curves[curve].max_abs_slope(),
         }

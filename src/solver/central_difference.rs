@@ -118,7 +118,7 @@ impl<'m> CentralDifference<'m> {
         // order as the serial scatter, so both give the same bits.
         let np = points.len();
         let mut incidence_first = vec![0usize; np + 1];
-        for e in &springs.ends {
+        for e in springs.params.iter().map(|p| &p.ends) {
             incidence_first[e[0] as usize + 1] += 1;
             incidence_first[e[1] as usize + 1] += 1;
         }
@@ -127,7 +127,7 @@ impl<'m> CentralDifference<'m> {
         }
         let mut fill = incidence_first.clone();
         let mut incidence = vec![(0u32, 0.0); 2 * springs.len()];
-        for (i, e) in springs.ends.iter().enumerate() {
+        for (i, e) in springs.params.iter().map(|p| &p.ends).enumerate() {
             for (end, sign) in [(e[0], 1.0), (e[1], -1.0)] {
                 incidence[fill[end as usize]] = (i as u32, sign);
                 fill[end as usize] += 1;
@@ -408,7 +408,7 @@ impl<'m> CentralDifference<'m> {
             pts.force.fill(Vec3::zeros());
             for (i, o) in self.spring_out.iter_mut().enumerate() {
                 *o = springs.evaluate(i, &pts.pos, &pts.vel, curves);
-                let [a, b] = springs.ends[i];
+                let [a, b] = springs.params[i].ends;
                 pts.force[a as usize] += o.force_vector;
                 pts.force[b as usize] += -o.force_vector;
             }
@@ -675,8 +675,8 @@ impl<'m> CentralDifference<'m> {
     pub fn most_strained_spring(&self) -> Option<usize> {
         (0..self.springs.len()).max_by(|&i, &j| {
             let s = |k: usize| {
-                let e = (self.spring_out[k].length - self.springs.free_length[k]).abs()
-                    / self.springs.free_length[k].max(f64::MIN_POSITIVE);
+                let e = (self.spring_out[k].length - self.springs.params[k].free_length).abs()
+                    / self.springs.params[k].free_length.max(f64::MIN_POSITIVE);
                 if e.is_nan() { f64::INFINITY } else { e }
             };
             s(i).total_cmp(&s(j))

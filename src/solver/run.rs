@@ -151,7 +151,10 @@ pub fn run(
             };
         }
         let check = due.csv || due.print || due.plot || cd.step.is_multiple_of(CHECK_EVERY);
-        if let Some(message) = check.then(|| instability(&cd, &summary, &mut largest_energy)).flatten() {
+        if let Some(message) = check
+            .then(|| instability(&cd, &summary, &mut largest_energy))
+            .flatten()
+        {
             termination = Termination::Failed(message);
             cd.fill_state(&mut state);
             break;
@@ -200,10 +203,16 @@ fn instability(cd: &CentralDifference, summary: &Summary, largest: &mut f64) -> 
         )));
     }
     let e = cd.energies();
-    let magnitude = e.kinetic.abs() + e.internal.abs() + e.damping.abs() + e.external_work.abs() + e.reaction_work.abs();
+    let magnitude = e.kinetic.abs()
+        + e.internal.abs()
+        + e.damping.abs()
+        + e.external_work.abs()
+        + e.reaction_work.abs();
     *largest = largest.max(magnitude);
     if *largest > 0.0 && e.balance_error.abs() > ENERGY_TOLERANCE * *largest {
-        let b = (0..cd.v.len()).max_by(|&i, &j| cd.v[i].norm().total_cmp(&cd.v[j].norm())).unwrap_or(0);
+        let b = (0..cd.v.len())
+            .max_by(|&i, &j| cd.v[i].norm().total_cmp(&cd.v[j].norm()))
+            .unwrap_or(0);
         return Some(describe(format!(
             "energy balance error {:.4e} exceeds {} of the largest energy {:.4e} (energy grows without \
              external work); fastest body {}",

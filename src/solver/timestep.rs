@@ -76,8 +76,9 @@ pub fn estimate(model: &Model) -> TimeStepEstimate {
 
     // Unit direction of each spring at t = 0 (the reader refuses zero lengths).
     let dirs: Vec<Vec3> = springs
-        .ends
+        .params
         .iter()
+        .map(|p| &p.ends)
         .map(|e| {
             (points.pos[e[1] as usize] - points.pos[e[0] as usize])
                 .try_normalize(0.0)
@@ -91,7 +92,7 @@ pub fn estimate(model: &Model) -> TimeStepEstimate {
     let mut element = f64::INFINITY;
     let mut limiting = None;
     let mut zeta_max: f64 = 0.0;
-    for (i, e) in springs.ends.iter().enumerate() {
+    for (i, e) in springs.params.iter().map(|p| &p.ends).enumerate() {
         let u = dirs[i];
         let mut c = 0.0;
         for &p in e {
@@ -101,7 +102,7 @@ pub fn estimate(model: &Model) -> TimeStepEstimate {
         }
         let omega = (stiff[i] * c).sqrt();
         let zeta = if omega > 0.0 {
-            springs.damping[i] * c / (2.0 * omega)
+            springs.params[i].damping * c / (2.0 * omega)
         } else {
             0.0
         };
@@ -147,7 +148,7 @@ fn largest_eigenvalue(
     // Generalised force K x of the linearised axial springs.
     let apply_k = |x: &DVector<f64>| {
         let mut f = DVector::zeros(6 * nb);
-        for (i, e) in springs.ends.iter().enumerate() {
+        for (i, e) in springs.params.iter().map(|p| &p.ends).enumerate() {
             let u = dirs[i];
             let mut stretch = 0.0;
             for (&p, sign) in e.iter().zip([-1.0, 1.0]) {
