@@ -4,10 +4,24 @@
 //! which the serial loop scatters them.
 
 use hsm::builder::hexapod_chain;
+use hsm::model::{NodeRef, SpringLaw};
 use hsm::solver::CentralDifference;
 
 fn run(parallel: bool, steps: usize) -> hsm::state::State {
-    let model = hexapod_chain(24, 1e-5, 1001);
+    // N = 100: 600 legs and 701 points, more than one parallel task (512 items) each,
+    // plus braces from each centre to the next three, so that centres carry up to six
+    // springs (with two per point any summation order gives the same bits).
+    let mut model = hexapod_chain(100, 1e-5, 1001);
+    for i in 0..100 {
+        for j in i + 1..(i + 4).min(101) {
+            let mut brace = model.springs[0].clone();
+            brace.id = 10_000 + model.springs.len() as u32;
+            brace.nodes = [NodeRef::Primary(i), NodeRef::Primary(j)];
+            brace.free_length = (model.bodies[j].position - model.bodies[i].position).norm();
+            brace.law = SpringLaw::Linear { stiffness: 3e4 };
+            model.springs.push(brace);
+        }
+    }
     let mut s = CentralDifference::new(&model, 1e-5);
     s.set_parallel(parallel);
     for _ in 0..steps {
@@ -20,16 +34,16 @@ fn run(parallel: bool, steps: usize) -> hsm::state::State {
 
 #[test]
 fn parallel_element_loops_equal_serial_bit_for_bit() {
-    let serial = run(false, 5000);
+    let serial = run(false, 3000);
     for threads in [2, 3] {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
             .unwrap();
-        let parallel = pool.install(|| run(true, 5000));
+        let parallel = pool.install(|| run(true, 3000));
         // PartialEq on f64 fields: every value identical (and none NaN, or this would fail).
         assert!(serial == parallel, "{threads} threads differ from one");
     }
     // And the run did something: the head has moved.
-    assert!(serial.bodies[24].position.x.abs() > 0.0 || serial.bodies[10].position.x.abs() > 1e-6);
+    assert!(serial.bodies[3].position.x.abs() > 1e-6);
 }

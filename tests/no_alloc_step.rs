@@ -47,7 +47,8 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
         .build()
         .unwrap();
     pool.install(|| {
-        for _ in 0..10 {
+        // Warm-up: the pool allocates its bookkeeping lazily on first use of each path.
+        for _ in 0..500 {
             s.step();
         }
         let before = ALLOCATIONS.load(Ordering::SeqCst);

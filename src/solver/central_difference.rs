@@ -10,6 +10,7 @@
 //! Everything is allocated in `new`; `step` allocates nothing.
 
 use super::dof::{Constrained, DofMode, dof_modes};
+use super::ftz::FlushToZero;
 use super::kernels::{cross, mul, mul_transpose};
 use super::points::PointSet;
 use super::rotation::{free_rotations, rotate_world, rotation_matrix};
@@ -18,6 +19,9 @@ use crate::model::{Mat3, Model, Vec3};
 use crate::state::{BodyState, Energies, NodeState, State};
 use nalgebra::{Matrix3, Quaternion, SymmetricEigen, UnitQuaternion};
 use rayon::prelude::*;
+
+/// Items per task of the parallel loops (large enough that a task outweighs its scheduling).
+const CHUNK: usize = 512;
 
 pub struct CentralDifference<'m> {
     model: &'m Model,
@@ -232,6 +236,7 @@ impl<'m> CentralDifference<'m> {
 
     /// Initial conditions and the forces and accelerations at t = 0.
     fn start(&mut self) {
+        let _ftz = FlushToZero::new();
         for b in 0..self.x.len() {
             for d in 0..6 {
                 if self.modes[b][d].is_free() {
@@ -258,6 +263,7 @@ impl<'m> CentralDifference<'m> {
 
     /// One step from t to t + dt.
     pub fn step(&mut self) {
+        let _ftz = FlushToZero::new();
         let t = self.time();
         let t1 = t + self.dt;
         let (dt, h) = (self.dt, 0.5 * self.dt);
@@ -362,27 +368,25 @@ impl<'m> CentralDifference<'m> {
     fn point_kinematics(&mut self) {
         let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
         let pts = &mut self.points;
+        let kinematics = |i0: usize, pos: &mut [Vec3], vel: &mut [Vec3]| {
+            for (k, (p, pv)) in pos.iter_mut().zip(vel.iter_mut()).enumerate() {
+                let b = pts.body[i0 + k] as usize;
+                let r = mul(&rot[b], &pts.offset[i0 + k]);
+                *p = x[b] + r;
+                *pv = v[b] + cross(&w[b], &r);
+            }
+        };
         if self.parallel {
-            (
-                pts.body.par_iter(),
-                pts.offset.par_iter(),
-                pts.pos.par_iter_mut(),
-                pts.vel.par_iter_mut(),
-            )
-                .into_par_iter()
-                .for_each(|(&b, o, p, vel)| {
-                    let b = b as usize;
-                    let r = mul(&rot[b], o);
-                    *p = x[b] + r;
-                    *vel = v[b] + cross(&w[b], &r);
+            pts.pos
+                .par_chunks_mut(CHUNK)
+                .zip(pts.vel.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(c, (pos, vel))| {
+                    let _ftz = FlushToZero::new();
+                    kinematics(c * CHUNK, pos, vel);
                 });
         } else {
-            for i in 0..pts.body.len() {
-                let b = pts.body[i] as usize;
-                let r = mul(&rot[b], &pts.offset[i]);
-                pts.pos[i] = x[b] + r;
-                pts.vel[i] = v[b] + cross(&w[b], &r);
-            }
+            kinematics(0, &mut pts.pos, &mut pts.vel);
         }
     }
 
@@ -393,17 +397,29 @@ impl<'m> CentralDifference<'m> {
         if self.parallel {
             let (pos, vel) = (&pts.pos, &pts.vel);
             self.spring_out
-                .par_iter_mut()
+                .par_chunks_mut(CHUNK)
                 .enumerate()
-                .for_each(|(i, o)| *o = springs.evaluate(i, pos, vel, curves));
+                .for_each(|(c, out)| {
+                    let _ftz = FlushToZero::new();
+                    for (k, o) in out.iter_mut().enumerate() {
+                        *o = springs.evaluate(c * CHUNK + k, pos, vel, curves);
+                    }
+                });
             let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
-            pts.force.par_iter_mut().enumerate().for_each(|(p, f)| {
-                let mut acc = Vec3::zeros();
-                for &(i, sign) in &inc[first[p]..first[p + 1]] {
-                    acc += sign * out[i as usize].force_vector;
-                }
-                *f = acc;
-            });
+            pts.force
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(|(c, forces)| {
+                    let _ftz = FlushToZero::new();
+                    for (k, f) in forces.iter_mut().enumerate() {
+                        let p = c * CHUNK + k;
+                        let mut acc = Vec3::zeros();
+                        for &(i, sign) in &inc[first[p]..first[p + 1]] {
+                            acc += sign * out[i as usize].force_vector;
+                        }
+                        *f = acc;
+                    }
+                });
         } else {
             pts.force.fill(Vec3::zeros());
             for (i, o) in self.spring_out.iter_mut().enumerate() {

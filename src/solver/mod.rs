@@ -2,6 +2,7 @@
 
 pub mod central_difference;
 pub mod dof;
+pub mod ftz;
 pub mod kernels;
 pub mod points;
 pub mod rotation;
