@@ -94,7 +94,7 @@ pub struct TimeStepEstimate {
     pub limiting_spring: Option<usize>,
     /// The step the run uses.
     pub used: f64,
-    /// True when the deck gave the step, false when it is `dt_fraction * system`.
+    /// True when the deck gave the step, false when it is `dt_fraction * min(system, element)`.
     pub from_deck: bool,
 }
 

@@ -82,10 +82,12 @@ impl SpringGroup {
         let (a, b) = (a as usize, b as usize);
         let d = pos[b] - pos[a];
         let length = d.norm();
-        // A zero length leaves the direction undefined; the force is then taken as zero
-        // (the reader refuses zero initial lengths, so this only arises mid-run).
-        let inv = if length > 0.0 { 1.0 / length } else { 0.0 };
-        let u = d * inv;
+        // A zero length leaves the direction undefined: no force acts then (the reader
+        // refuses zero initial lengths, so this only arises mid-run).
+        if length == 0.0 {
+            return SpringOut::default();
+        }
+        let u = d * (1.0 / length);
         let rate = u.dot(&(vel[b] - vel[a]));
         let e = length - p.free_length;
         let c = p.damping;

@@ -265,7 +265,8 @@ impl<'m> CentralDifference<'m> {
     pub fn step(&mut self) {
         let _ftz = FlushToZero::new();
         let t = self.time();
-        let t1 = t + self.dt;
+        // Times are always step * dt, never sums, so every part of the program agrees on them.
+        let t1 = (self.step + 1) as f64 * self.dt;
         let (dt, h) = (self.dt, 0.5 * self.dt);
         for b in 0..self.x.len() {
             if self.trans_free[b] {

@@ -12,7 +12,8 @@ use std::fmt;
 
 /// How often (in steps) the run checks itself for instability between outputs.
 pub const CHECK_EVERY: u64 = 256;
-/// Energy balance error, relative to the largest energy magnitude seen, above which
+/// Energy balance error, relative to the largest sum of energy magnitudes seen (kinetic,
+/// internal, damping, external and reaction work), above which
 /// the run is declared unstable (a stable run keeps it orders of magnitude smaller).
 pub const ENERGY_TOLERANCE: f64 = 0.1;
 
@@ -180,7 +181,7 @@ pub fn run(
 }
 
 /// A message when the run has gone unstable: non-finite values, or an energy balance
-/// error beyond `ENERGY_TOLERANCE` of the largest energy seen. Nothing is formatted
+/// error beyond `ENERGY_TOLERANCE` of the largest sum of energy magnitudes seen. Nothing is formatted
 /// (or allocated) unless the run has failed.
 fn instability(cd: &CentralDifference, summary: &Summary, largest: &mut f64) -> Option<String> {
     let t = cd.time();
@@ -209,16 +210,22 @@ fn instability(cd: &CentralDifference, summary: &Summary, largest: &mut f64) -> 
         + e.external_work.abs()
         + e.reaction_work.abs();
     *largest = largest.max(magnitude);
-    if *largest > 0.0 && e.balance_error.abs() > ENERGY_TOLERANCE * *largest {
+    if !e.balance_error.is_finite()
+        || (*largest > 0.0 && e.balance_error.abs() > ENERGY_TOLERANCE * *largest)
+    {
         let b = (0..cd.v.len())
             .max_by(|&i, &j| cd.v[i].norm().total_cmp(&cd.v[j].norm()))
             .unwrap_or(0);
         return Some(describe(format!(
-            "energy balance error {:.4e} exceeds {} of the largest energy {:.4e} (energy grows without \
-             external work); fastest body {}",
+            "energy balance error {:.4e} exceeds {} of the sum of energy magnitudes {:.4e}{}; fastest body {}",
             e.balance_error,
             ENERGY_TOLERANCE,
             *largest,
+            if e.balance_error > 0.0 {
+                " (energy grows without external work)"
+            } else {
+                ""
+            },
             cd_body_id(cd, b)
         )));
     }

@@ -67,7 +67,8 @@ fn mobility(model: &Model) -> Mobility {
     }
 }
 
-/// The estimate for `model`; `used` follows the deck's step or `dt_fraction` of the system estimate.
+/// The estimate for `model`; `used` is the deck's step, or `dt_fraction` times the smaller of
+/// the system and element estimates (the system one, once the power iteration has converged).
 pub fn estimate(model: &Model) -> TimeStepEstimate {
     let mob = mobility(model);
     let points = PointSet::new(model, &vec![Mat3::identity(); model.bodies.len()]);
@@ -94,6 +95,10 @@ pub fn estimate(model: &Model) -> TimeStepEstimate {
     let mut zeta_max: f64 = 0.0;
     for (i, e) in springs.params.iter().map(|p| &p.ends).enumerate() {
         let u = dirs[i];
+        // Both ends on one rigid body: the spring cannot deform and limits nothing.
+        if points.body[e[0] as usize] == points.body[e[1] as usize] {
+            continue;
+        }
         let mut c = 0.0;
         for &p in e {
             let b = points.body[p as usize] as usize;
