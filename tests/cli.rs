@@ -78,17 +78,14 @@ fn input_errors_exit_2_and_write_nothing() {
 }
 
 #[test]
-fn unstable_run_exits_1_names_time_element_and_estimate_and_keeps_results() {
-    // The DRI deck with a step just above its critical step (3.03e-2 s, from `hsm info`).
-    let text = std::fs::read_to_string(deck("dri_step.hsm")).unwrap();
-    let line = text
-        .lines()
-        .find(|l| l.trim_start().starts_with("0.3") && l.contains("1E-5"))
-        .expect("control card");
-    let text = text.replacen(line, &line.replacen("      1E-5", "     0.032", 1), 1);
-    let dir = scratch("unstable");
+fn run_past_the_critical_step_exits_1_names_time_and_estimate_and_keeps_results() {
+    // The peer chain with DT = 0.95 of its critical step at t = 0 (6.133e-4 s, from
+    // `hsm info`): as the head turns, the limit falls below that and the run must stop.
+    let text = std::fs::read_to_string(deck("chain_n8.hsm")).unwrap();
+    let text = text.replacen("      0.25      1E-5 ", "      0.25   5.83E-4 ", 1);
+    let dir = scratch("too-large-step");
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("unstable.hsm");
+    let path = dir.join("chain_dt.hsm");
     std::fs::write(&path, text).unwrap();
     let out = dir.join("out");
     let o = hsm()
@@ -100,15 +97,37 @@ fn unstable_run_exits_1_names_time_element_and_estimate_and_keeps_results() {
         .unwrap();
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
-    assert!(err.contains("run unstable at t = "), "{err}");
-    assert!(err.contains("spring 1"), "{err}");
-    assert!(err.contains("critical estimate 3.0275e-2"), "{err}");
+    assert!(err.contains("run stopped at t = "), "{err}");
+    assert!(err.contains("exceeds the critical step"), "{err}");
+    assert!(err.contains("(6.1334e-4 at t = 0)"), "{err}");
     let csv = std::fs::read_to_string(out.join("bodies.csv")).unwrap();
-    // Rows at t = 0 and 0.032 were written before the failure at 0.064 was found.
-    assert_eq!(csv.lines().count(), 3, "rows before the failure were lost");
-    assert!(err.contains("run unstable at t = 6.400000e-2"), "{err}");
-    let listing = std::fs::read_to_string(out.join("unstable.lst")).unwrap();
-    assert!(listing.contains("run unstable at t = "));
+    assert!(csv.lines().count() > 10, "rows before the stop were lost");
+    let listing = std::fs::read_to_string(out.join("chain_dt.lst")).unwrap();
+    assert!(listing.contains("exceeds the critical step"));
+}
+
+#[test]
+fn a_deck_step_above_the_initial_estimate_never_starts() {
+    let text = std::fs::read_to_string(deck("dri_step.hsm")).unwrap();
+    let text = text.replacen("       0.3      1E-5", "       0.3     0.032", 1);
+    let dir = scratch("step-at-start");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("dri_dt.hsm");
+    std::fs::write(&path, text).unwrap();
+    let o = hsm()
+        .args(["run", "-q"])
+        .arg(&path)
+        .arg("-o")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    assert_eq!(o.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&o.stderr);
+    // The DRI critical step: (2/omega)(sqrt(1 + 4 zeta^2) - 2 zeta) = 2.4490e-2.
+    assert!(
+        err.contains("run stopped at t = 0.000000e0") && err.contains("2.4490e-2"),
+        "{err}"
+    );
 }
 
 #[test]

@@ -14,8 +14,10 @@ fn unit_inertia() -> Mat3 {
     Mat3::identity()
 }
 
-/// Belytschko, Liu & Moran (2000) sec. 6.3: the central difference limit of a damped
-/// oscillator is dt = (2 / omega) (sqrt(1 + zeta^2) - zeta).
+/// Stability limit of a damped oscillator: (2 / omega)(sqrt(1 + zeta^2) - zeta) for central
+/// difference with the damper on the half-step velocity (Belytschko, Liu & Moran 2000,
+/// sec. 6.3); hsm's damper sees the predicted velocity, whose amplification matrix
+/// reaches spectral radius 1 at the same formula with 2 zeta (docs/theory.md).
 #[test]
 fn critical_step_of_one_damped_spring_is_the_closed_form() {
     let (k, c, m) = (2798.41, 23.6992, 1.0);
@@ -28,10 +30,12 @@ fn critical_step_of_one_damped_spring_is_the_closed_form() {
     let s = summary(&mb.build());
     let omega = (k / m).sqrt();
     let zeta = c / (2.0 * (k * m).sqrt());
-    let exact = 2.0 / omega * ((1.0 + zeta * zeta).sqrt() - zeta);
+    let exact = 2.0 / omega * ((1.0 + 4.0 * zeta * zeta).sqrt() - 2.0 * zeta);
     assert!((s.time_step.element - exact).abs() / exact < 1e-12);
     assert!((s.time_step.system - exact).abs() / exact < 1e-9);
-    assert!((s.time_step.used - 0.9 * exact).abs() / exact < 1e-9);
+    // DTFRAC 0.9 of it, rounded down to a whole number of steps in the end time (1.0).
+    let used = 1.0 / (1.0 / (0.9 * exact)).ceil();
+    assert!((s.time_step.used - used).abs() / used < 1e-12);
 }
 
 /// The system estimate finds the highest frequency of a chain, which no single

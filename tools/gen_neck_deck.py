@@ -38,7 +38,6 @@ HEAD_GYR = (0.0689, 0.0718, 0.0585)  # radii of gyration about x, y, z (Beier et
 # Legs.
 K = 3.0e6           # leg stiffness [N/m]
 C = 1.6e4           # leg damping [N s/m] (c / k = 5.3 ms)
-DT = 1e-6           # time step [s], explicit: see the TIME STEP note of the header
 
 T_START_MS = 40.0   # curve abscissa (data time, ms) at model time 0
 T_END = 0.2         # end time of the run [s]
@@ -179,7 +178,7 @@ def main():
     w("$ 0.3-1 N m/deg in Moroney et al. 1988, because the legs here also stand for")
     w("$ the braced volunteers' neck muscles). With it the head-neck's fundamental")
     w("$ flexion mode, measured in a free-vibration run of this model (T1 fixed, no")
-    w("$ gravity, head started at 0.1 m/s in x, DT 1E-6), has a period of 0.215 s:")
+    w("$ gravity, head started at 0.1 m/s in x, DT 1E-6 s), has a period of 0.215 s:")
     w("$ 4.65 Hz, within the few-Hz to 10 Hz range of head-neck models. k was picked")
     w("$ from trial runs (k = 2E6, 3E6, 4E6, 6E6 N/m) as the value whose peak head")
     w("$ rotation under this pulse is of the NBDL order (80 deg), so that number is")
@@ -191,13 +190,12 @@ def main():
     w("$ Static sag under gravity: the head sinks about 0.1 mm and droops forward")
     w("$ about 0.2 deg, of which 0.05 deg has developed when the pulse starts.")
     w("$")
-    w("$ TIME STEP: DT = %.3g s given explicitly (%d steps). `hsm info` gives a" % (
-        DT, round(T_END / DT)))
-    w("$ critical step estimate of 5.65E-6 s (DTFRAC 0.9: 5.09E-6 s), but with this")
-    w("$ much damping that estimate is not conservative: trial runs with DT = 5.09E-6,")
-    w("$ 2E-6 and 1.8E-6 s go unstable within the first millisecond, 1.5E-6 s is")
-    w("$ stable (a damper-dominated mode has the limit 2 m / c of a lagged-velocity")
-    w("$ damper, far below 2 / omega). 1E-6 s keeps a margin of 1.5 or more.")
+    w("$ TIME STEP: DT blank, so the run uses DTFRAC 0.9 of the critical step that")
+    w("$ `hsm info` estimates (1.63E-6 s: the stiffest mode with its own damping ratio,")
+    w("$ and the fastest viscous decay; docs/theory.md). The stiff axial and shear")
+    w("$ modes are heavily overdamped, which is what limits the step here; runs at")
+    w("$ 0.95 and 1.05 times the estimate are stable and unstable respectively")
+    w("$ (tests/time_step_limit.rs).")
     w("$ Outputs: CSV every 0.5 ms (the NBDL sample interval), end time 0.2 s.")
     w("*TITLE")
     w("NBDL %s 15 g frontal: head on C1-C7 hexapod neck, measured T1 x pulse" % PID.split()[1])
@@ -206,7 +204,7 @@ def main():
     w("m         kg        s         N")
     w("*CONTROL")
     w("$     TEND        DT    DTFRAC   DTPRINT     DTOUT    DTPLOT")
-    w("%s, %s, , 0.01, %s, 0.002" % (g17(T_END), g17(DT), g17(DT_OUT)))
+    w("%s, , , 0.01, %s, 0.002" % (g17(T_END), g17(DT_OUT)))
     w("$       GX        GY        GZ     GUNIT      NPAR")
     w("0., 0., -9.80665, 9.80665")
 

@@ -135,11 +135,21 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
     match result {
         Ok(report) => {
             let e = report.state.energies;
+            let sc = report.step_control;
+            let steps = if sc.changes == 0 {
+                format!(
+                    "{} steps of {:.4e}",
+                    report.state.step, report.summary.time_step.used
+                )
+            } else {
+                format!(
+                    "{} steps of {:.4e} to {:.4e} (the step followed the critical estimate {} times)",
+                    report.state.step, sc.smallest, sc.largest, sc.changes
+                )
+            };
             eprintln!(
-                "{}: {} steps of {:.4e} to t = {:.6e} in {:.2} s; energy balance error {:.3e}; results in {}",
+                "{}: {steps} to t = {:.6e} in {:.2} s; energy balance error {:.3e}; results in {}",
                 deck.display(),
-                report.state.step,
-                report.summary.time_step.used,
                 report.state.time,
                 started.elapsed().as_secs_f64(),
                 e.balance_error,

@@ -27,6 +27,8 @@ pub struct CentralDifference<'m> {
     model: &'m Model,
     pub dt: f64,
     pub step: u64,
+    t_base: f64,
+    step_base: u64,
     mass: Vec<f64>,
     inv_mass: Vec<f64>,
     /// Principal moments and their inverses (0 where the moment is 0).
@@ -148,6 +150,8 @@ impl<'m> CentralDifference<'m> {
             model,
             dt,
             step: 0,
+            t_base: 0.0,
+            step_base: 0,
             inv_mass: mass.iter().map(|&m| inverse_or_zero(m)).collect(),
             mass,
             inv_inertia: inertia
@@ -222,8 +226,18 @@ impl<'m> CentralDifference<'m> {
         self.model
     }
 
+    /// Time of the current state: t_base + (step - step_base) dt, products not sums, so
+    /// that a constant step never drifts; `set_dt` moves the base.
     pub fn time(&self) -> f64 {
-        self.step as f64 * self.dt
+        self.t_base + (self.step - self.step_base) as f64 * self.dt
+    }
+
+    /// Changes the step for the steps that follow (the kick-drift-kick form starts each
+    /// step from full-step velocities and accelerations, so nothing else is needed).
+    pub fn set_dt(&mut self, dt: f64) {
+        self.t_base = self.time();
+        self.step_base = self.step;
+        self.dt = dt;
     }
 
     fn constrained(&self, b: usize, d: usize) -> Constrained<'m> {
@@ -265,8 +279,8 @@ impl<'m> CentralDifference<'m> {
     pub fn step(&mut self) {
         let _ftz = FlushToZero::new();
         let t = self.time();
-        // Times are always step * dt, never sums, so every part of the program agrees on them.
-        let t1 = (self.step + 1) as f64 * self.dt;
+        // The same formula as `time`, so every part of the program agrees on the time.
+        let t1 = self.t_base + (self.step + 1 - self.step_base) as f64 * self.dt;
         let (dt, h) = (self.dt, 0.5 * self.dt);
         for b in 0..self.x.len() {
             if self.trans_free[b] {

@@ -4,18 +4,24 @@
 //! (times are step * dt, never accumulated, so they do not drift).
 
 use super::central_difference::CentralDifference;
-use super::timestep;
+use super::timestep::{self, Linearisation, RECHECK_EVERY};
 use crate::model::Model;
 use crate::output::ResultSink;
 use crate::state::{Due, State, Summary, Termination};
 use std::fmt;
 
+/// Power iterations of each re-estimate (warm-started from the last mode shapes).
+pub const RECHECK_ITERATIONS: usize = 30;
+
 /// How often (in steps) the run checks itself for instability between outputs.
 pub const CHECK_EVERY: u64 = 256;
-/// Energy balance error, relative to the largest sum of energy magnitudes seen (kinetic,
-/// internal, damping, external and reaction work), above which
-/// the run is declared unstable (a stable run keeps it orders of magnitude smaller).
-pub const ENERGY_TOLERANCE: f64 = 0.1;
+/// Energy created by the integration, as a multiple of the energy supplied to the model
+/// (initial energy plus the magnitudes of external and reaction work), beyond which the
+/// run is declared unstable. It is large on purpose: near its stability limit a stable
+/// central-difference run measures the energy of its highest mode off by up to
+/// 1 / (1 - (omega dt / 2)^2) (about 5 at the default 0.9 of the limit), while an
+/// unstable one grows geometrically past any bound within a few checks.
+pub const ENERGY_GROWTH_LIMIT: f64 = 100.0;
 
 #[derive(Debug)]
 pub enum RunError {
@@ -104,6 +110,51 @@ impl Schedule {
 pub struct RunReport {
     pub summary: Summary,
     pub state: State,
+    pub step_control: StepControl,
+}
+
+/// What the re-estimates of the critical step did to the time step.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepControl {
+    /// Times the step was changed (only when the deck leaves DT blank).
+    pub changes: u32,
+    pub smallest: f64,
+    pub largest: f64,
+}
+
+/// Re-estimates the critical step on the current geometry. With DT blank the step
+/// follows `dt_fraction` of the estimate (lowered at once, raised only past 25 % so it
+/// does not dither); a step from the deck that exceeds the estimate stops the run.
+fn recheck_step(
+    cd: &mut CentralDifference,
+    lin: &mut Linearisation,
+    model: &Model,
+    summary: &Summary,
+    adapt: &mut StepControl,
+) -> Option<String> {
+    lin.update(&cd.rot, &cd.x, &cd.points.pos);
+    let limit = lin.estimate(RECHECK_ITERATIONS, 1e-4).dt;
+    if summary.time_step.from_deck {
+        if cd.dt > limit {
+            return Some(format!(
+                "run stopped at t = {:.6e}: the time step {:.4e} from the deck exceeds the critical step \
+                 {limit:.4e} of the model in its current configuration ({:.4e} at t = 0); reduce DT, or \
+                 leave it blank so that hsm follows the estimate",
+                cd.time(),
+                cd.dt,
+                summary.time_step.system
+            ));
+        }
+        return None;
+    }
+    let wanted = model.solution.dt_fraction * limit;
+    if wanted < cd.dt || wanted > 1.25 * cd.dt {
+        cd.set_dt(wanted);
+        adapt.changes += 1;
+        adapt.smallest = adapt.smallest.min(wanted);
+        adapt.largest = adapt.largest.max(wanted);
+    }
+    None
 }
 
 /// Run `model` to its end time, writing into `sink`. `progress(step, steps)` is called
@@ -115,12 +166,20 @@ pub fn run(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunReport, RunError> {
     let summary = summary(model);
-    let dt = summary.time_step.used;
-    let steps = summary.steps;
-    let mut cd = CentralDifference::new(model, dt);
+    let mut cd = CentralDifference::new(model, summary.time_step.used);
     let mut state = cd.new_state();
+    // The linearisation for re-estimates, warmed on the initial configuration so that
+    // the few iterations of each re-estimate start from converged mode shapes.
+    let mut lin = Linearisation::new(model);
+    lin.estimate(500, 1e-10);
+    let mut adapt = StepControl {
+        changes: 0,
+        smallest: cd.dt,
+        largest: cd.dt,
+    };
     sink.begin(model, &summary)?;
     let sol = &model.solution;
+    let end = sol.end_time;
     let mut csv = Schedule {
         interval: sol.output_interval,
         next: 0,
@@ -135,10 +194,11 @@ pub fn run(
     };
     let mut largest_energy: f64 = 0.0;
     let mut termination = Termination::Normal;
-    let progress_every = (steps / 200).max(1);
+    let progress_every = (summary.steps / 200).max(1);
     loop {
         let t = cd.time();
-        let last = cd.step >= steps;
+        let dt = cd.dt;
+        let last = t >= end - 1e-9 * dt;
         let mut due = Due {
             csv: csv.due(t, dt),
             print: print.due(t, dt),
@@ -167,21 +227,39 @@ pub fn run(
         if last {
             break;
         }
+        // Also at step 0: a step from the deck above the critical estimate never starts.
+        let recheck = cd.step.is_multiple_of(RECHECK_EVERY);
+        if let Some(message) = recheck
+            .then(|| recheck_step(&mut cd, &mut lin, model, &summary, &mut adapt))
+            .flatten()
+        {
+            termination = Termination::Failed(message);
+            cd.fill_state(&mut state);
+            break;
+        }
+        // Land on the end time exactly.
+        if t + cd.dt > end {
+            cd.set_dt(end - t);
+        }
         if cd.step.is_multiple_of(progress_every) {
-            progress(cd.step, steps);
+            progress(cd.step, summary.steps.max(cd.step));
         }
         cd.step();
     }
-    progress(steps, steps);
+    progress(cd.step, cd.step);
     sink.finish(&state, &termination)?;
     match termination {
-        Termination::Normal => Ok(RunReport { summary, state }),
+        Termination::Normal => Ok(RunReport {
+            summary,
+            state,
+            step_control: adapt,
+        }),
         Termination::Failed(m) => Err(RunError::Unstable(m)),
     }
 }
 
-/// A message when the run has gone unstable: non-finite values, or an energy balance
-/// error beyond `ENERGY_TOLERANCE` of the largest sum of energy magnitudes seen. Nothing is formatted
+/// A message when the run has gone unstable: non-finite values, or energy created beyond
+/// `ENERGY_GROWTH_LIMIT` times the largest energy supplied so far. Nothing is formatted
 /// (or allocated) unless the run has failed.
 fn instability(cd: &CentralDifference, summary: &Summary, largest: &mut f64) -> Option<String> {
     let t = cd.time();
@@ -204,28 +282,21 @@ fn instability(cd: &CentralDifference, summary: &Summary, largest: &mut f64) -> 
         )));
     }
     let e = cd.energies();
-    let magnitude = e.kinetic.abs()
-        + e.internal.abs()
-        + e.damping.abs()
-        + e.external_work.abs()
-        + e.reaction_work.abs();
-    *largest = largest.max(magnitude);
+    let initial =
+        e.kinetic + e.internal + e.damping - e.external_work - e.reaction_work - e.balance_error;
+    *largest = largest.max(initial.abs() + e.external_work.abs() + e.reaction_work.abs());
     if !e.balance_error.is_finite()
-        || (*largest > 0.0 && e.balance_error.abs() > ENERGY_TOLERANCE * *largest)
+        || (*largest > 0.0 && e.balance_error > ENERGY_GROWTH_LIMIT * *largest)
     {
         let b = (0..cd.v.len())
             .max_by(|&i, &j| cd.v[i].norm().total_cmp(&cd.v[j].norm()))
             .unwrap_or(0);
         return Some(describe(format!(
-            "energy balance error {:.4e} exceeds {} of the sum of energy magnitudes {:.4e}{}; fastest body {}",
+            "the integration created energy {:.4e}, more than {} times the energy supplied {:.4e}; \
+             fastest body {}",
             e.balance_error,
-            ENERGY_TOLERANCE,
+            ENERGY_GROWTH_LIMIT,
             *largest,
-            if e.balance_error > 0.0 {
-                " (energy grows without external work)"
-            } else {
-                ""
-            },
             cd_body_id(cd, b)
         )));
     }

@@ -1,26 +1,39 @@
 //! Critical time step of the central-difference scheme.
 //!
 //! Per element (the "from each spring and the masses and inertias it joins"):
-//! a spring of stiffness k (a curve's largest slope) along u between points with
-//! arms r_1, r_2 from their bodies' centres sees the compliance
+//! a spring of stiffness k (a curve's largest slope) along u between points with arms
+//! r_1, r_2 from their bodies' centres sees the compliance
 //!   C = sum over ends of (sum over free translations of u_d^2) / m + w_f^T (I_ff)^-1 w_f,
 //! w = r x u restricted to the free rotations (zero for an end on a fully constrained
-//! body), so omega_e^2 = k C, zeta_e = c C / (2 omega_e), and
-//!   dt_e = (2 / omega_e) (sqrt(1 + zeta_e^2) - zeta_e)             (Belytschko, Liu & Moran,
-//! Nonlinear Finite Elements, 2000, sec. 6.3).
-//! Several springs on one body stiffen it beyond any single element, so the step the
-//! run uses comes from the whole model: the largest eigenvalue of M^-1 K of the
-//! linearised model at t = 0 (axial springs, free degrees of freedom), found by power
-//! iteration with the Rayleigh quotient, and the largest element damping ratio.
+//! body), so omega_e^2 = k C and zeta_e = c C / (2 omega_e).
+//!
+//! Several springs on one body stiffen it beyond any single element, so the step the run
+//! uses comes from the whole model (`Linearisation`): the highest frequency of M^-1 K of
+//! the axial springs linearised about the current geometry, with that mode's own damping
+//! ratio, and the fastest purely viscous rate lambda_max(M^-1 C), both by power iteration
+//! with the Rayleigh quotient. The run re-estimates every `RECHECK_EVERY` steps on the
+//! deformed geometry (large rotations change arms and directions), warm-started from the
+//! last mode shapes and without allocating.
 
 use crate::elements::spring::SpringGroup;
 use crate::model::{Mat3, Model, Vec3};
-use crate::solver::dof::{DofMode, dof_modes};
+use crate::solver::dof::dof_modes;
 use crate::solver::points::PointSet;
 use crate::state::TimeStepEstimate;
-use nalgebra::{DMatrix, DVector};
+use nalgebra::Matrix2;
 
-fn critical_step(omega: f64, zeta: f64) -> f64 {
+/// Steps between re-estimates of the critical step during a run.
+pub const RECHECK_EVERY: u64 = 100;
+
+/// Stability limit of hsm's scheme for x'' + 2 zeta omega x' + omega^2 x = 0. With the
+/// damper on the half-step velocity, central difference is stable up to
+/// (2/omega)(sqrt(1 + zeta^2) - zeta) (Belytschko, Liu & Moran 2000, sec. 6.3). hsm's
+/// damper sees the predicted velocity v* = v(n+1/2) + dt/2 a(n) (second order), and the
+/// spectral radius of that scheme's amplification matrix reaches 1 at the same formula
+/// with zeta doubled: (2/omega)(sqrt(1 + 4 zeta^2) - 2 zeta) (docs/theory.md;
+/// tests/time_step_limit.rs runs models on both sides of the limit).
+pub fn critical_step(omega: f64, zeta: f64) -> f64 {
+    let zeta = 2.0 * zeta;
     if omega <= 0.0 {
         f64::INFINITY
     } else {
@@ -28,104 +41,342 @@ fn critical_step(omega: f64, zeta: f64) -> f64 {
     }
 }
 
-/// Inverse mass and inverse world inertia restricted to free degrees of freedom (zero elsewhere).
-struct Mobility {
-    inv_mass: Vec<Vec3>,
-    inv_inertia: Vec<Mat3>,
-}
-
-fn mobility(model: &Model) -> Mobility {
-    let modes = dof_modes(model);
-    let mut inv_mass = Vec::new();
-    let mut inv_inertia = Vec::new();
-    for (b, body) in model.bodies.iter().enumerate() {
-        let free: Vec<bool> = modes[b].iter().map(DofMode::is_free).collect();
-        let im = if body.mass > 0.0 {
-            1.0 / body.mass
-        } else {
-            0.0
-        };
-        inv_mass.push(Vec3::from_fn(|d, _| if free[d] { im } else { 0.0 }));
-        let idx: Vec<usize> = (0..3).filter(|&d| free[d + 3]).collect();
-        let mut inv = Mat3::zeros();
-        if !idx.is_empty() {
-            let block =
-                DMatrix::from_fn(idx.len(), idx.len(), |i, j| body.inertia[(idx[i], idx[j])]);
-            if let Some(bi) = block.try_inverse() {
-                for (i, &di) in idx.iter().enumerate() {
-                    for (j, &dj) in idx.iter().enumerate() {
-                        inv[(di, dj)] = bi[(i, j)];
+/// Inverse of the block of `m` on the components where `free` holds, zero elsewhere.
+fn restricted_inverse(m: &Mat3, free: [bool; 3]) -> Mat3 {
+    // Indices of the free components, without allocating (this runs in the time loop).
+    let mut idx = [0usize; 3];
+    let mut n = 0;
+    for (d, &f) in free.iter().enumerate() {
+        if f {
+            idx[n] = d;
+            n += 1;
+        }
+    }
+    let mut inv = Mat3::zeros();
+    match n {
+        3 => inv = m.try_inverse().unwrap_or_else(Mat3::zeros),
+        2 => {
+            let (i, j) = (idx[0], idx[1]);
+            let b = Matrix2::new(m[(i, i)], m[(i, j)], m[(j, i)], m[(j, j)]);
+            if let Some(bi) = b.try_inverse() {
+                for (r, &di) in [i, j].iter().enumerate() {
+                    for (c, &dj) in [i, j].iter().enumerate() {
+                        inv[(di, dj)] = bi[(r, c)];
                     }
                 }
             }
         }
-        inv_inertia.push(inv);
+        1 => {
+            let i = idx[0];
+            if m[(i, i)] > 0.0 {
+                inv[(i, i)] = 1.0 / m[(i, i)];
+            }
+        }
+        _ => {}
     }
-    Mobility {
-        inv_mass,
-        inv_inertia,
+    inv
+}
+
+/// The estimate from one evaluation of the linearised model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SystemEstimate {
+    /// min(critical_step(omega_max, zeta of that mode), 1 / lambda_max(M^-1 C)).
+    pub dt: f64,
+    pub omega: f64,
+    pub zeta: f64,
+}
+
+/// The model linearised about a configuration: axial springs acting on six degrees of
+/// freedom per body (constrained ones removed), with its work vectors, so that it can be
+/// re-evaluated in the time loop without allocating.
+pub struct Linearisation {
+    mass: Vec<f64>,
+    /// Principal moments and the current principal axes, for the world inertia.
+    principal: Vec<Vec3>,
+    trans_free: Vec<[bool; 3]>,
+    rot_free: Vec<[bool; 3]>,
+    inertia: Vec<Mat3>,
+    inv_inertia: Vec<Mat3>,
+    point_body: Vec<u32>,
+    arm: Vec<Vec3>,
+    ends: Vec<[u32; 2]>,
+    dirs: Vec<Vec3>,
+    stiff: Vec<f64>,
+    damp: Vec<f64>,
+    shape_k: Vec<f64>,
+    shape_c: Vec<f64>,
+    y: Vec<f64>,
+    f: Vec<f64>,
+}
+
+impl Linearisation {
+    /// The model at t = 0.
+    pub fn new(model: &Model) -> Self {
+        let nb = model.bodies.len();
+        let modes = dof_modes(model);
+        let points = PointSet::new(model, &vec![Mat3::identity(); nb]);
+        let springs = SpringGroup::new(model, |n| points.index(n));
+        let n = 6 * nb;
+        // Deterministic start with every mode represented.
+        let start: Vec<f64> = (0..n)
+            .map(|i| 1.0 + 0.5 * ((i as f64) * 1.618).sin())
+            .collect();
+        let mut lin = Linearisation {
+            mass: model.bodies.iter().map(|b| b.mass).collect(),
+            principal: vec![Vec3::zeros(); nb],
+            trans_free: modes
+                .iter()
+                .map(|m| [m[0].is_free(), m[1].is_free(), m[2].is_free()])
+                .collect(),
+            rot_free: modes
+                .iter()
+                .map(|m| [m[3].is_free(), m[4].is_free(), m[5].is_free()])
+                .collect(),
+            inertia: model.bodies.iter().map(|b| b.inertia).collect(),
+            inv_inertia: vec![Mat3::zeros(); nb],
+            point_body: points.body.clone(),
+            arm: (0..points.len())
+                .map(|p| points.pos[p] - model.bodies[points.body[p] as usize].position)
+                .collect(),
+            ends: springs.params.iter().map(|p| p.ends).collect(),
+            dirs: vec![Vec3::zeros(); springs.len()],
+            stiff: (0..springs.len())
+                .map(|i| springs.max_stiffness(i, &model.curves))
+                .collect(),
+            damp: springs.params.iter().map(|p| p.damping).collect(),
+            shape_k: start.clone(),
+            shape_c: start,
+            y: vec![0.0; n],
+            f: vec![0.0; n],
+        };
+        for b in 0..nb {
+            lin.inv_inertia[b] = restricted_inverse(&lin.inertia[b], lin.rot_free[b]);
+            lin.principal[b] = crate::solver::central_difference::principal_axes(&lin.inertia[b]).0;
+        }
+        let pos: Vec<Vec3> = points.pos.clone();
+        lin.set_directions(&pos);
+        lin
+    }
+
+    fn set_directions(&mut self, point_pos: &[Vec3]) {
+        for (i, e) in self.ends.iter().enumerate() {
+            let d = point_pos[e[1] as usize] - point_pos[e[0] as usize];
+            let l = d.norm();
+            self.dirs[i] = if l > 0.0 { d / l } else { Vec3::x() };
+        }
+    }
+
+    /// Moves the linearisation to the current configuration: body rotations `rot`
+    /// (principal axes to world), point positions and their bodies' centres.
+    pub fn update(&mut self, rot: &[Mat3], centres: &[Vec3], point_pos: &[Vec3]) {
+        for (b, r) in rot.iter().enumerate() {
+            self.inertia[b] = r * Mat3::from_diagonal(&self.principal[b]) * r.transpose();
+            self.inv_inertia[b] = restricted_inverse(&self.inertia[b], self.rot_free[b]);
+        }
+        for (p, &b) in self.point_body.iter().enumerate() {
+            self.arm[p] = point_pos[p] - centres[b as usize];
+        }
+        self.set_directions(point_pos);
+    }
+
+    fn dofs(x: &[f64], b: usize) -> (Vec3, Vec3) {
+        (
+            Vec3::new(x[6 * b], x[6 * b + 1], x[6 * b + 2]),
+            Vec3::new(x[6 * b + 3], x[6 * b + 4], x[6 * b + 5]),
+        )
+    }
+
+    fn stretch(&self, i: usize, x: &[f64]) -> f64 {
+        let u = self.dirs[i];
+        let mut s = 0.0;
+        for (&p, sign) in self.ends[i].iter().zip([-1.0, 1.0]) {
+            let (t, r) = Self::dofs(x, self.point_body[p as usize] as usize);
+            s += sign * u.dot(&(t + r.cross(&self.arm[p as usize])));
+        }
+        s
+    }
+
+    /// f = K x for coefficients `coeff`; returns x^T K x.
+    fn apply(&self, x: &[f64], coeff: &[f64], f: &mut [f64]) -> f64 {
+        f.fill(0.0);
+        let mut quad = 0.0;
+        for (i, &k) in coeff.iter().enumerate() {
+            let s = self.stretch(i, x);
+            quad += k * s * s;
+            for (&p, sign) in self.ends[i].iter().zip([-1.0, 1.0]) {
+                let b = self.point_body[p as usize] as usize;
+                let fp = sign * k * s * self.dirs[i];
+                let m = self.arm[p as usize].cross(&fp);
+                for d in 0..3 {
+                    f[6 * b + d] += fp[d];
+                    f[6 * b + 3 + d] += m[d];
+                }
+            }
+        }
+        quad
+    }
+
+    /// y = M^-1 f on the free degrees of freedom; zero on constrained ones.
+    fn apply_minv(&self, f: &[f64], y: &mut [f64]) {
+        for b in 0..self.mass.len() {
+            let (ft, fr) = Self::dofs(f, b);
+            let r = self.inv_inertia[b] * fr;
+            for d in 0..3 {
+                y[6 * b + d] = if self.trans_free[b][d] && self.mass[b] > 0.0 {
+                    ft[d] / self.mass[b]
+                } else {
+                    0.0
+                };
+                y[6 * b + 3 + d] = r[d];
+            }
+        }
+    }
+
+    /// x^T M x over the free degrees of freedom.
+    fn mass_dot(&self, x: &[f64]) -> f64 {
+        let mut s = 0.0;
+        for b in 0..self.mass.len() {
+            let (t, r) = Self::dofs(x, b);
+            for d in 0..3 {
+                if self.trans_free[b][d] {
+                    s += self.mass[b] * t[d] * t[d];
+                }
+            }
+            let rf = Vec3::from_fn(|d, _| if self.rot_free[b][d] { r[d] } else { 0.0 });
+            s += rf.dot(&(self.inertia[b] * rf));
+        }
+        s
+    }
+
+    /// Largest eigenvalue of M^-1 K(coeff) by power iteration from `shape` (updated in
+    /// place to the converged shape), at most `iterations` iterations.
+    fn power(&mut self, stiffness: bool, iterations: usize, tolerance: f64) -> f64 {
+        let (coeff, mut shape) = if stiffness {
+            (
+                std::mem::take(&mut self.stiff),
+                std::mem::take(&mut self.shape_k),
+            )
+        } else {
+            (
+                std::mem::take(&mut self.damp),
+                std::mem::take(&mut self.shape_c),
+            )
+        };
+        let (mut y, mut f) = (std::mem::take(&mut self.y), std::mem::take(&mut self.f));
+        // Project the start on the free degrees of freedom.
+        self.apply_minv(&shape, &mut y);
+        let mut lambda = 0.0;
+        if coeff.iter().any(|&c| c != 0.0) && !shape.is_empty() {
+            shape.copy_from_slice(&y);
+            for _ in 0..iterations {
+                let mx = self.mass_dot(&shape);
+                if mx <= 0.0 {
+                    lambda = 0.0;
+                    break;
+                }
+                let next = self.apply(&shape, &coeff, &mut f) / mx;
+                self.apply_minv(&f, &mut y);
+                let norm = y.iter().map(|v| v * v).sum::<f64>().sqrt();
+                if norm == 0.0 {
+                    lambda = 0.0;
+                    break;
+                }
+                let converged = (next - lambda).abs() <= tolerance * next;
+                lambda = next;
+                if converged {
+                    break;
+                }
+                for (s, v) in shape.iter_mut().zip(&y) {
+                    *s = v / norm;
+                }
+            }
+        }
+        self.y = y;
+        self.f = f;
+        if stiffness {
+            self.stiff = coeff;
+            self.shape_k = shape;
+        } else {
+            self.damp = coeff;
+            self.shape_c = shape;
+        }
+        lambda
+    }
+
+    /// The system estimate at the current configuration: at most `iterations` power
+    /// iterations, stopping when the eigenvalue changes by less than `tolerance` (relative).
+    pub fn estimate(&mut self, iterations: usize, tolerance: f64) -> SystemEstimate {
+        let lambda_k = self.power(true, iterations, tolerance);
+        let (omega, zeta, dt_k) = if lambda_k > 0.0 {
+            let omega = lambda_k.sqrt();
+            let mut f = std::mem::take(&mut self.f);
+            let zeta = self.apply(&self.shape_k, &self.damp, &mut f)
+                / (2.0 * omega * self.mass_dot(&self.shape_k));
+            self.f = f;
+            (omega, zeta, critical_step(omega, zeta))
+        } else {
+            (0.0, 0.0, f64::INFINITY)
+        };
+        let lambda_c = self.power(false, iterations, tolerance);
+        let dt_c = if lambda_c > 0.0 {
+            1.0 / lambda_c
+        } else {
+            f64::INFINITY
+        };
+        SystemEstimate {
+            dt: dt_k.min(dt_c),
+            omega,
+            zeta,
+        }
     }
 }
 
-/// The estimate for `model`; `used` is the deck's step, or `dt_fraction` times the smaller of
-/// the system and element estimates (the system one, once the power iteration has converged).
-pub fn estimate(model: &Model) -> TimeStepEstimate {
-    let mob = mobility(model);
-    let points = PointSet::new(model, &vec![Mat3::identity(); model.bodies.len()]);
-    let springs = SpringGroup::new(model, |n| points.index(n));
-    let arm = |p: usize| points.pos[p] - model.bodies[points.body[p] as usize].position;
-
-    // Unit direction of each spring at t = 0 (the reader refuses zero lengths).
-    let dirs: Vec<Vec3> = springs
-        .params
-        .iter()
-        .map(|p| &p.ends)
-        .map(|e| {
-            (points.pos[e[1] as usize] - points.pos[e[0] as usize])
-                .try_normalize(0.0)
-                .unwrap_or_else(Vec3::x)
-        })
-        .collect();
-    let stiff: Vec<f64> = (0..springs.len())
-        .map(|i| springs.max_stiffness(i, &model.curves))
-        .collect();
-
+/// Element estimate: the smallest single-spring step and that spring.
+fn element_estimate(model: &Model) -> (f64, Option<usize>) {
+    let lin = Linearisation::new(model);
     let mut element = f64::INFINITY;
     let mut limiting = None;
-    let mut zeta_max: f64 = 0.0;
-    for (i, e) in springs.params.iter().map(|p| &p.ends).enumerate() {
-        let u = dirs[i];
+    for (i, e) in lin.ends.iter().enumerate() {
+        let u = lin.dirs[i];
         // Both ends on one rigid body: the spring cannot deform and limits nothing.
-        if points.body[e[0] as usize] == points.body[e[1] as usize] {
+        if lin.point_body[e[0] as usize] == lin.point_body[e[1] as usize] {
             continue;
         }
         let mut c = 0.0;
         for &p in e {
-            let b = points.body[p as usize] as usize;
-            let w = arm(p as usize).cross(&u);
-            c += u.component_mul(&u).dot(&mob.inv_mass[b]) + w.dot(&(mob.inv_inertia[b] * w));
+            let b = lin.point_body[p as usize] as usize;
+            let w = lin.arm[p as usize].cross(&u);
+            for d in 0..3 {
+                if lin.trans_free[b][d] && lin.mass[b] > 0.0 {
+                    c += u[d] * u[d] / lin.mass[b];
+                }
+            }
+            c += w.dot(&(lin.inv_inertia[b] * w));
         }
-        let omega = (stiff[i] * c).sqrt();
+        let omega = (lin.stiff[i] * c).sqrt();
         let zeta = if omega > 0.0 {
-            springs.params[i].damping * c / (2.0 * omega)
+            lin.damp[i] * c / (2.0 * omega)
         } else {
             0.0
         };
-        zeta_max = zeta_max.max(zeta);
         let dt = critical_step(omega, zeta);
         if dt < element {
             element = dt;
             limiting = Some(i);
         }
     }
+    (element, limiting)
+}
 
-    let system = critical_step(
-        largest_eigenvalue(model, &mob, &points, &springs, &dirs, &stiff).sqrt(),
-        zeta_max,
-    );
+/// The estimate for `model` at t = 0; `used` is the deck's step, or `dt_fraction` times
+/// the smaller of the system and element estimates, rounded down to divide the end time
+/// into whole steps.
+pub fn estimate(model: &Model) -> TimeStepEstimate {
+    let (element, limiting) = element_estimate(model);
+    let system = Linearisation::new(model).estimate(500, 1e-10).dt;
     let (used, from_deck) = match model.solution.dt {
         Some(dt) => (dt, true),
-        None => (model.solution.dt_fraction * system.min(element), false),
+        None => (auto_step(model, system.min(element)), false),
     };
     TimeStepEstimate {
         system,
@@ -136,99 +387,30 @@ pub fn estimate(model: &Model) -> TimeStepEstimate {
     }
 }
 
-/// Largest eigenvalue of M^-1 K (6 degrees of freedom per body, constrained ones removed).
-fn largest_eigenvalue(
-    model: &Model,
-    mob: &Mobility,
-    points: &PointSet,
-    springs: &SpringGroup,
-    dirs: &[Vec3],
-    stiff: &[f64],
-) -> f64 {
-    let nb = model.bodies.len();
-    if springs.is_empty() || nb == 0 {
-        return 0.0;
+/// `dt_fraction` of `limit`, rounded down to divide the end time into whole steps.
+pub fn auto_step(model: &Model, limit: f64) -> f64 {
+    let raw = model.solution.dt_fraction * limit;
+    let end = model.solution.end_time;
+    if raw.is_finite() && end > 0.0 {
+        end / (end / raw).ceil()
+    } else {
+        raw
     }
-    let arm = |p: usize| points.pos[p] - model.bodies[points.body[p] as usize].position;
-    // Generalised force K x of the linearised axial springs.
-    let apply_k = |x: &DVector<f64>| {
-        let mut f = DVector::zeros(6 * nb);
-        for (i, e) in springs.params.iter().map(|p| &p.ends).enumerate() {
-            let u = dirs[i];
-            let mut stretch = 0.0;
-            for (&p, sign) in e.iter().zip([-1.0, 1.0]) {
-                let b = points.body[p as usize] as usize;
-                let t = Vec3::new(x[6 * b], x[6 * b + 1], x[6 * b + 2]);
-                let r = Vec3::new(x[6 * b + 3], x[6 * b + 4], x[6 * b + 5]);
-                stretch += sign * u.dot(&(t + r.cross(&arm(p as usize))));
-            }
-            let fk = stiff[i] * stretch;
-            for (&p, sign) in e.iter().zip([-1.0, 1.0]) {
-                let b = points.body[p as usize] as usize;
-                let fp = sign * fk * u;
-                let m = arm(p as usize).cross(&fp);
-                for d in 0..3 {
-                    f[6 * b + d] += fp[d];
-                    f[6 * b + 3 + d] += m[d];
-                }
-            }
-        }
-        f
-    };
-    let apply_minv = |f: &DVector<f64>| {
-        let mut y = DVector::zeros(6 * nb);
-        for b in 0..nb {
-            let ft = Vec3::new(f[6 * b], f[6 * b + 1], f[6 * b + 2]);
-            let fr = Vec3::new(f[6 * b + 3], f[6 * b + 4], f[6 * b + 5]);
-            let t = ft.component_mul(&mob.inv_mass[b]);
-            let r = mob.inv_inertia[b] * fr;
-            for d in 0..3 {
-                y[6 * b + d] = t[d];
-                y[6 * b + 3 + d] = r[d];
-            }
-        }
-        y
-    };
-    // Deterministic start with every mode represented, projected on the free dofs.
-    let mut x = apply_minv(&DVector::from_fn(6 * nb, |i, _| {
-        1.0 + 0.5 * ((i as f64) * 1.618).sin()
-    }));
-    let mut lambda = 0.0;
-    for _ in 0..500 {
-        let kx = apply_k(&x);
-        let y = apply_minv(&kx);
-        // Rayleigh quotient in the mass inner product: x.Kx / x.Mx, with Mx recovered as K-free form.
-        let mx_dot = mass_dot(model, mob, &x);
-        if mx_dot <= 0.0 {
-            return 0.0;
-        }
-        let next = x.dot(&kx) / mx_dot;
-        let norm = y.norm();
-        if norm == 0.0 {
-            return 0.0;
-        }
-        x = y / norm;
-        if (next - lambda).abs() <= 1e-10 * next {
-            return next;
-        }
-        lambda = next;
-    }
-    lambda
 }
 
-/// x^T M x over the free degrees of freedom.
-fn mass_dot(model: &Model, mob: &Mobility, x: &DVector<f64>) -> f64 {
-    let mut s = 0.0;
-    for (b, body) in model.bodies.iter().enumerate() {
-        let t = Vec3::new(x[6 * b], x[6 * b + 1], x[6 * b + 2]);
-        let r = Vec3::new(x[6 * b + 3], x[6 * b + 4], x[6 * b + 5]);
-        for d in 0..3 {
-            if mob.inv_mass[b][d] > 0.0 {
-                s += body.mass * t[d] * t[d];
-            }
-        }
-        // Free rotational components only (x is zero on constrained ones after M^-1).
-        s += r.dot(&(body.inertia * r));
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector2;
+
+    #[test]
+    fn restricted_inverse_inverts_the_free_block() {
+        let m = Mat3::new(4.0, 1.0, 0.5, 1.0, 3.0, 0.2, 0.5, 0.2, 2.0);
+        let inv = restricted_inverse(&m, [true, false, true]);
+        let block = Matrix2::new(4.0, 0.5, 0.5, 2.0).try_inverse().unwrap();
+        let v = block * Vector2::new(1.0, 2.0);
+        let w = inv * Vec3::new(1.0, 5.0, 2.0);
+        assert!((w.x - v.x).abs() < 1e-15 && w.y == 0.0 && (w.z - v.y).abs() < 1e-15);
+        assert_eq!(restricted_inverse(&m, [false; 3]), Mat3::zeros());
     }
-    s
 }
