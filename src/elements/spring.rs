@@ -75,8 +75,16 @@ impl SpringGroup {
     }
 
     /// Force of spring `i` from the current point positions and velocities.
-    #[inline(always)]
     pub fn evaluate(&self, i: usize, pos: &[Vec3], vel: &[Vec3], curves: &[Curve]) -> SpringOut {
+        let mut o = SpringOut::default();
+        self.evaluate_into(i, pos, vel, curves, &mut o);
+        o
+    }
+
+    /// `evaluate` written into `o` in place (the time loop's form); returns the two
+    /// point indices, which the caller needs for the scatter.
+    #[inline(always)]
+    pub fn evaluate_into(&self, i: usize, pos: &[Vec3], vel: &[Vec3], curves: &[Curve], o: &mut SpringOut) -> [usize; 2] {
         let p = &self.params[i];
         let [a, b] = p.ends;
         let (a, b) = (a as usize, b as usize);
@@ -85,7 +93,8 @@ impl SpringGroup {
         // A zero length leaves the direction undefined: no force acts then (the reader
         // refuses zero initial lengths, so this only arises mid-run).
         if length == 0.0 {
-            return SpringOut::default();
+            *o = SpringOut::default();
+            return [a, b];
         }
         let u = d * (1.0 / length);
         let rate = u.dot(&(vel[b] - vel[a]));
@@ -121,13 +130,8 @@ impl SpringGroup {
                 }
             }
         };
-        SpringOut {
-            length,
-            rate,
-            force,
-            damping_force,
-            force_vector: u * force,
-        }
+        *o = SpringOut { length, rate, force, damping_force, force_vector: u * force };
+        [a, b]
     }
 
     /// Strain energy of spring `i` at the length of its evaluation `o`.

@@ -74,6 +74,8 @@ pub struct CentralDifference<'m> {
     power_external: f64,
     power_reaction: f64,
     power_damping: f64,
+    /// Power of the dampers in the last force evaluation (summed per task of CHUNK springs).
+    damping_power: f64,
     energy0: f64,
     planar: Vec<[f64; 3]>,
 }
@@ -194,6 +196,7 @@ impl<'m> CentralDifference<'m> {
             power_external: 0.0,
             power_reaction: 0.0,
             power_damping: 0.0,
+            damping_power: 0.0,
             energy0: 0.0,
             planar: vec![[0.0; 3]; nb],
         };
@@ -348,28 +351,35 @@ impl<'m> CentralDifference<'m> {
         let mut p_ext = 0.0;
         let mut p_reac = 0.0;
         for b in 0..self.x.len() {
+            if self.trans_free[b] && self.rot_free[b] {
+                // A free body, the common case: written out in one place.
+                let a = self.inv_mass[b] * self.force[b];
+                self.a[b] = a;
+                let rot = &self.rot[b];
+                if !first {
+                    self.v[b] += h * a;
+                    self.l_body[b] += h * mul_transpose(rot, &self.moment[b]);
+                }
+                self.omega[b] = mul(rot, &self.inv_inertia[b].component_mul(&self.l_body[b]));
+                self.reaction_force[b] = Vec3::zeros();
+                self.reaction_moment[b] = Vec3::zeros();
+                p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
+                continue;
+            }
             self.translational_acceleration(b, t, first);
             if self.rot_free[b] {
                 if !first {
                     self.l_body[b] += h * mul_transpose(&self.rot[b], &self.moment[b]);
                 }
-                self.omega[b] = mul(
-                    &self.rot[b],
-                    &self.inv_inertia[b].component_mul(&self.l_body[b]),
-                );
+                self.omega[b] = mul(&self.rot[b], &self.inv_inertia[b].component_mul(&self.l_body[b]));
                 self.reaction_moment[b] = Vec3::zeros();
             } else {
                 self.constrained_rotation(b, t, first);
             }
             p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
-            p_reac += self.reaction_force[b].dot(&self.v[b])
-                + self.reaction_moment[b].dot(&self.omega[b]);
+            p_reac += self.reaction_force[b].dot(&self.v[b]) + self.reaction_moment[b].dot(&self.omega[b]);
         }
-        let p_damp: f64 = self
-            .spring_out
-            .iter()
-            .map(|o| o.damping_force * o.rate)
-            .sum();
+        let p_damp = self.damping_power;
         if !first {
             self.work_external += h * (self.power_external + p_ext);
             self.work_reaction += h * (self.power_reaction + p_reac);
@@ -383,25 +393,41 @@ impl<'m> CentralDifference<'m> {
     fn point_kinematics(&mut self) {
         let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
         let pts = &mut self.points;
-        let kinematics = |i0: usize, pos: &mut [Vec3], vel: &mut [Vec3]| {
-            for (k, (p, pv)) in pos.iter_mut().zip(vel.iter_mut()).enumerate() {
-                let b = pts.body[i0 + k] as usize;
-                let r = mul(&rot[b], &pts.offset[i0 + k]);
-                *p = x[b] + r;
-                *pv = v[b] + cross(&w[b], &r);
+        let (first, members, offset) = (&pts.first, &pts.members, &pts.offset);
+        // Body by body over its points: each body's state is read once (points of one
+        // body are written by that body only, so the parallel split by bodies is exact).
+        let body = |b: usize, pos: &mut [Vec3], vel: &mut [Vec3], arm: &mut [Vec3]| {
+            let (xb, rb, vb, wb) = (x[b], rot[b], v[b], w[b]);
+            for &p in &members[first[b]..first[b + 1]] {
+                let p = p as usize;
+                let r = mul(&rb, &offset[p]);
+                arm[p] = r;
+                pos[p] = xb + r;
+                vel[p] = vb + cross(&wb, &r);
             }
         };
         if self.parallel {
+            // Points are not contiguous per body, so the parallel loop works per point.
             pts.pos
                 .par_chunks_mut(CHUNK)
                 .zip(pts.vel.par_chunks_mut(CHUNK))
+                .zip(pts.arm.par_chunks_mut(CHUNK))
                 .enumerate()
-                .for_each(|(c, (pos, vel))| {
+                .for_each(|(c, ((pos, vel), arm))| {
                     let _ftz = FlushToZero::new();
-                    kinematics(c * CHUNK, pos, vel);
+                    for (k, ((p, pv), pa)) in pos.iter_mut().zip(vel.iter_mut()).zip(arm.iter_mut()).enumerate() {
+                        let i = c * CHUNK + k;
+                        let b = pts.body[i] as usize;
+                        let r = mul(&rot[b], &offset[i]);
+                        *pa = r;
+                        *p = x[b] + r;
+                        *pv = v[b] + cross(&w[b], &r);
+                    }
                 });
         } else {
-            kinematics(0, &mut pts.pos, &mut pts.vel);
+            for b in 0..x.len() {
+                body(b, &mut pts.pos, &mut pts.vel, &mut pts.arm);
+            }
         }
     }
 
@@ -411,38 +437,45 @@ impl<'m> CentralDifference<'m> {
         let pts = &mut self.points;
         if self.parallel {
             let (pos, vel) = (&pts.pos, &pts.vel);
-            self.spring_out
-                .par_chunks_mut(CHUNK)
-                .enumerate()
-                .for_each(|(c, out)| {
-                    let _ftz = FlushToZero::new();
-                    for (k, o) in out.iter_mut().enumerate() {
-                        *o = springs.evaluate(c * CHUNK + k, pos, vel, curves);
-                    }
-                });
+            self.spring_out.par_chunks_mut(CHUNK).enumerate().for_each(|(c, out)| {
+                let _ftz = FlushToZero::new();
+                for (k, o) in out.iter_mut().enumerate() {
+                    springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
+                }
+            });
+            // The damping power task by task, in the order of the serial loop.
+            self.damping_power = self
+                .spring_out
+                .chunks(CHUNK)
+                .map(|out| out.iter().fold(0.0, |acc, o| acc + o.damping_force * o.rate))
+                .fold(0.0, |acc, part| acc + part);
             let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
-            pts.force
-                .par_chunks_mut(CHUNK)
-                .enumerate()
-                .for_each(|(c, forces)| {
-                    let _ftz = FlushToZero::new();
-                    for (k, f) in forces.iter_mut().enumerate() {
-                        let p = c * CHUNK + k;
-                        let mut acc = Vec3::zeros();
-                        for &(i, sign) in &inc[first[p]..first[p + 1]] {
-                            acc += sign * out[i as usize].force_vector;
-                        }
-                        *f = acc;
+            pts.force.par_chunks_mut(CHUNK).enumerate().for_each(|(c, forces)| {
+                let _ftz = FlushToZero::new();
+                for (k, f) in forces.iter_mut().enumerate() {
+                    let p = c * CHUNK + k;
+                    let mut acc = Vec3::zeros();
+                    for &(i, sign) in &inc[first[p]..first[p + 1]] {
+                        acc += sign * out[i as usize].force_vector;
                     }
-                });
+                    *f = acc;
+                }
+            });
         } else {
             pts.force.fill(Vec3::zeros());
-            for (i, o) in self.spring_out.iter_mut().enumerate() {
-                *o = springs.evaluate(i, &pts.pos, &pts.vel, curves);
-                let [a, b] = springs.params[i].ends;
-                pts.force[a as usize] += o.force_vector;
-                pts.force[b as usize] += -o.force_vector;
+            let mut power = 0.0;
+            for (c, out) in self.spring_out.chunks_mut(CHUNK).enumerate() {
+                let mut part = 0.0;
+                for (k, o) in out.iter_mut().enumerate() {
+                    let i = c * CHUNK + k;
+                    let [a, b] = springs.evaluate_into(i, &pts.pos, &pts.vel, curves, o);
+                    part += o.damping_force * o.rate;
+                    pts.force[a] += o.force_vector;
+                    pts.force[b] += -o.force_vector;
+                }
+                power += part;
             }
+            self.damping_power = power;
         }
     }
 
@@ -475,7 +508,7 @@ impl<'m> CentralDifference<'m> {
                 let p = p as usize;
                 let fp = pts.force[p];
                 f += fp;
-                m += cross(&(pts.pos[p] - self.x[b]), &fp);
+                m += cross(&pts.arm[p], &fp);
             }
             self.force[b] = f;
             self.moment[b] = m;

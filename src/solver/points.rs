@@ -13,6 +13,8 @@ pub struct PointSet {
     pub offset: Vec<Vec3>,
     pub pos: Vec<Vec3>,
     pub vel: Vec<Vec3>,
+    /// p - x of the body, world axes (written with `pos`).
+    pub arm: Vec<Vec3>,
     /// Force summed on each point in the current evaluation.
     pub force: Vec<Vec3>,
     /// Points of each body (CSR): body b owns `members[first[b]..first[b + 1]]`, in index order.
@@ -52,11 +54,13 @@ impl PointSet {
             members[fill[b as usize]] = p as u32;
             fill[b as usize] += 1;
         }
+        let arm = (0..n).map(|p| pos[p] - model.bodies[body[p] as usize].position).collect();
         PointSet {
             body,
             offset,
             pos,
             vel: vec![Vec3::zeros(); n],
+            arm,
             force: vec![Vec3::zeros(); n],
             first: counts,
             members,
