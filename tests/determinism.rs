@@ -44,6 +44,6 @@ fn parallel_element_loops_equal_serial_bit_for_bit() {
         // PartialEq on f64 fields: every value identical (and none NaN, or this would fail).
         assert!(serial == parallel, "{threads} threads differ from one");
     }
-    // And the run did something: the head has moved.
+    // And the run did something: the pulse has reached body 3.
     assert!(serial.bodies[3].position.x.abs() > 1e-6);
 }

@@ -84,7 +84,14 @@ impl SpringGroup {
     /// `evaluate` written into `o` in place (the time loop's form); returns the two
     /// point indices, which the caller needs for the scatter.
     #[inline(always)]
-    pub fn evaluate_into(&self, i: usize, pos: &[Vec3], vel: &[Vec3], curves: &[Curve], o: &mut SpringOut) -> [usize; 2] {
+    pub fn evaluate_into(
+        &self,
+        i: usize,
+        pos: &[Vec3],
+        vel: &[Vec3],
+        curves: &[Curve],
+        o: &mut SpringOut,
+    ) -> [usize; 2] {
         let p = &self.params[i];
         let [a, b] = p.ends;
         let (a, b) = (a as usize, b as usize);
@@ -130,7 +137,13 @@ impl SpringGroup {
                 }
             }
         };
-        *o = SpringOut { length, rate, force, damping_force, force_vector: u * force };
+        *o = SpringOut {
+            length,
+            rate,
+            force,
+            damping_force,
+            force_vector: u * force,
+        };
         [a, b]
     }
 

@@ -371,13 +371,17 @@ impl<'m> CentralDifference<'m> {
                 if !first {
                     self.l_body[b] += h * mul_transpose(&self.rot[b], &self.moment[b]);
                 }
-                self.omega[b] = mul(&self.rot[b], &self.inv_inertia[b].component_mul(&self.l_body[b]));
+                self.omega[b] = mul(
+                    &self.rot[b],
+                    &self.inv_inertia[b].component_mul(&self.l_body[b]),
+                );
                 self.reaction_moment[b] = Vec3::zeros();
             } else {
                 self.constrained_rotation(b, t, first);
             }
             p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
-            p_reac += self.reaction_force[b].dot(&self.v[b]) + self.reaction_moment[b].dot(&self.omega[b]);
+            p_reac += self.reaction_force[b].dot(&self.v[b])
+                + self.reaction_moment[b].dot(&self.omega[b]);
         }
         let p_damp = self.damping_power;
         if !first {
@@ -415,7 +419,12 @@ impl<'m> CentralDifference<'m> {
                 .enumerate()
                 .for_each(|(c, ((pos, vel), arm))| {
                     let _ftz = FlushToZero::new();
-                    for (k, ((p, pv), pa)) in pos.iter_mut().zip(vel.iter_mut()).zip(arm.iter_mut()).enumerate() {
+                    for (k, ((p, pv), pa)) in pos
+                        .iter_mut()
+                        .zip(vel.iter_mut())
+                        .zip(arm.iter_mut())
+                        .enumerate()
+                    {
                         let i = c * CHUNK + k;
                         let b = pts.body[i] as usize;
                         let r = mul(&rot[b], &offset[i]);
@@ -437,30 +446,39 @@ impl<'m> CentralDifference<'m> {
         let pts = &mut self.points;
         if self.parallel {
             let (pos, vel) = (&pts.pos, &pts.vel);
-            self.spring_out.par_chunks_mut(CHUNK).enumerate().for_each(|(c, out)| {
-                let _ftz = FlushToZero::new();
-                for (k, o) in out.iter_mut().enumerate() {
-                    springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
-                }
-            });
+            self.spring_out
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(|(c, out)| {
+                    let _ftz = FlushToZero::new();
+                    for (k, o) in out.iter_mut().enumerate() {
+                        springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
+                    }
+                });
             // The damping power task by task, in the order of the serial loop.
             self.damping_power = self
                 .spring_out
                 .chunks(CHUNK)
-                .map(|out| out.iter().fold(0.0, |acc, o| acc + o.damping_force * o.rate))
+                .map(|out| {
+                    out.iter()
+                        .fold(0.0, |acc, o| acc + o.damping_force * o.rate)
+                })
                 .fold(0.0, |acc, part| acc + part);
             let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
-            pts.force.par_chunks_mut(CHUNK).enumerate().for_each(|(c, forces)| {
-                let _ftz = FlushToZero::new();
-                for (k, f) in forces.iter_mut().enumerate() {
-                    let p = c * CHUNK + k;
-                    let mut acc = Vec3::zeros();
-                    for &(i, sign) in &inc[first[p]..first[p + 1]] {
-                        acc += sign * out[i as usize].force_vector;
+            pts.force
+                .par_chunks_mut(CHUNK)
+                .enumerate()
+                .for_each(|(c, forces)| {
+                    let _ftz = FlushToZero::new();
+                    for (k, f) in forces.iter_mut().enumerate() {
+                        let p = c * CHUNK + k;
+                        let mut acc = Vec3::zeros();
+                        for &(i, sign) in &inc[first[p]..first[p + 1]] {
+                            acc += sign * out[i as usize].force_vector;
+                        }
+                        *f = acc;
                     }
-                    *f = acc;
-                }
-            });
+                });
         } else {
             pts.force.fill(Vec3::zeros());
             let mut power = 0.0;

@@ -54,7 +54,9 @@ impl PointSet {
             members[fill[b as usize]] = p as u32;
             fill[b as usize] += 1;
         }
-        let arm = (0..n).map(|p| pos[p] - model.bodies[body[p] as usize].position).collect();
+        let arm = (0..n)
+            .map(|p| pos[p] - model.bodies[body[p] as usize].position)
+            .collect();
         PointSet {
             body,
             offset,

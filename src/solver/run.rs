@@ -270,9 +270,9 @@ fn instability(cd: &CentralDifference, summary: &Summary, largest: &mut f64) -> 
             .map(|i| format!("; most strained spring {}", cd_spring_id(cd, i)))
             .unwrap_or_default();
         format!(
-            "run unstable at t = {t:.6e}: {what}{spring}; time step {:.4e} (critical estimate {:.4e}, \
+            "run unstable at t = {t:.6e}: {what}{spring}; time step {:.4e} (critical estimate at t = 0 {:.4e}, \
              smallest element estimate {:.4e}). Reduce the time step or check the element stiffnesses.",
-            est.used, est.system, est.element
+            cd.dt, est.system, est.element
         )
     };
     if let Some(b) = cd.first_non_finite_body() {

@@ -263,7 +263,8 @@ impl Linearisation {
             )
         };
         let (mut y, mut f) = (std::mem::take(&mut self.y), std::mem::take(&mut self.f));
-        // Project the start on the free degrees of freedom.
+        // Start from M^-1 times the stored shape: zero on constrained degrees of freedom
+        // (on a warm start, one extra power step from the converged shape).
         self.apply_minv(&shape, &mut y);
         let mut lambda = 0.0;
         if coeff.iter().any(|&c| c != 0.0) && !shape.is_empty() {
@@ -370,7 +371,8 @@ fn element_estimate(model: &Model) -> (f64, Option<usize>) {
 
 /// The estimate for `model` at t = 0; `used` is the deck's step, or `dt_fraction` times
 /// the smaller of the system and element estimates, rounded down to divide the end time
-/// into whole steps.
+/// into whole steps (the re-estimates during the run are not rounded; the run shortens
+/// its last step instead).
 pub fn estimate(model: &Model) -> TimeStepEstimate {
     let (element, limiting) = element_estimate(model);
     let system = Linearisation::new(model).estimate(500, 1e-10).dt;
