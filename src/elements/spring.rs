@@ -47,11 +47,13 @@ pub struct SpringParams {
 #[derive(Debug, Clone)]
 pub struct SpringGroup {
     pub params: Vec<SpringParams>,
+    /// Every spring linear and two-way: the loop can skip the law and action dispatch.
+    pub all_linear_two_way: bool,
 }
 
 impl SpringGroup {
     pub fn new(model: &Model, point_of: impl Fn(crate::model::NodeRef) -> usize) -> Self {
-        let params = model
+        let params: Vec<SpringParams> = model
             .springs
             .iter()
             .map(|s| SpringParams {
@@ -63,7 +65,50 @@ impl SpringGroup {
                 slack: s.slack,
             })
             .collect();
-        SpringGroup { params }
+        let all_linear_two_way = params.iter().all(|p: &SpringParams| {
+            p.action == SpringAction::Both && matches!(p.law, Law::Linear(_))
+        });
+        SpringGroup {
+            params,
+            all_linear_two_way,
+        }
+    }
+
+    /// `evaluate_into` for a linear two-way spring (the same arithmetic, no dispatch);
+    /// only valid when `all_linear_two_way`.
+    #[inline(always)]
+    pub fn evaluate_linear_into(
+        &self,
+        i: usize,
+        pos: &[Vec3],
+        vel: &[Vec3],
+        o: &mut SpringOut,
+    ) -> [usize; 2] {
+        let p = &self.params[i];
+        let k = match p.law {
+            Law::Linear(k) => k,
+            Law::Tabulated { .. } => 0.0,
+        };
+        let [a, b] = p.ends;
+        let (a, b) = (a as usize, b as usize);
+        let d = pos[b] - pos[a];
+        let length = d.norm();
+        if length == 0.0 {
+            *o = SpringOut::default();
+            return [a, b];
+        }
+        let u = d * (1.0 / length);
+        let rate = u.dot(&(vel[b] - vel[a]));
+        let fd = p.damping * rate;
+        let force = k * (length - p.free_length) + fd;
+        *o = SpringOut {
+            length,
+            rate,
+            force,
+            damping_force: fd,
+            force_vector: u * force,
+        };
+        [a, b]
     }
 
     pub fn len(&self) -> usize {

@@ -80,6 +80,27 @@ pub struct CentralDifference<'m> {
     planar: Vec<[f64; 3]>,
 }
 
+/// The serial spring loop: evaluate, scatter onto the points, and sum the damping power
+/// per task of CHUNK springs (the parallel path sums in the same grouping).
+#[inline(always)]
+fn serial_springs<F>(out: &mut [SpringOut], pts: &mut PointSet, evaluate: F) -> f64
+where
+    F: Fn(usize, &[Vec3], &[Vec3], &mut SpringOut) -> [usize; 2],
+{
+    let mut power = 0.0;
+    for (c, chunk) in out.chunks_mut(CHUNK).enumerate() {
+        let mut part = 0.0;
+        for (k, o) in chunk.iter_mut().enumerate() {
+            let [a, b] = evaluate(c * CHUNK + k, &pts.pos, &pts.vel, o);
+            part += o.damping_force * o.rate;
+            pts.force[a] += o.force_vector;
+            pts.force[b] += -o.force_vector;
+        }
+        power += part;
+    }
+    power
+}
+
 /// Principal moments and axes (a proper rotation) of a symmetric inertia tensor.
 pub fn principal_axes(inertia: &Mat3) -> (Vec3, Mat3) {
     let eig = SymmetricEigen::new(*inertia);
@@ -481,18 +502,16 @@ impl<'m> CentralDifference<'m> {
                 });
         } else {
             pts.force.fill(Vec3::zeros());
-            let mut power = 0.0;
-            for (c, out) in self.spring_out.chunks_mut(CHUNK).enumerate() {
-                let mut part = 0.0;
-                for (k, o) in out.iter_mut().enumerate() {
-                    let i = c * CHUNK + k;
-                    let [a, b] = springs.evaluate_into(i, &pts.pos, &pts.vel, curves, o);
-                    part += o.damping_force * o.rate;
-                    pts.force[a] += o.force_vector;
-                    pts.force[b] += -o.force_vector;
-                }
-                power += part;
-            }
+            // The same loop twice, with and without the law dispatch.
+            let power = if springs.all_linear_two_way {
+                serial_springs(&mut self.spring_out, pts, |i, p, v, o| {
+                    springs.evaluate_linear_into(i, p, v, o)
+                })
+            } else {
+                serial_springs(&mut self.spring_out, pts, |i, p, v, o| {
+                    springs.evaluate_into(i, p, v, curves, o)
+                })
+            };
             self.damping_power = power;
         }
     }

@@ -86,8 +86,8 @@ pub fn free_rotations(
     pass::<0>(bodies, q, l, inv_inertia, h);
     for &b in bodies {
         let b = b as usize;
-        let n = q[b].norm();
-        q[b] /= n;
+        let inv = 1.0 / q[b].norm();
+        q[b] *= inv;
     }
 }
 
