@@ -418,21 +418,29 @@ impl<'m> CentralDifference<'m> {
     fn point_kinematics(&mut self) {
         let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
         let pts = &mut self.points;
-        let (first, members, offset) = (&pts.first, &pts.members, &pts.offset);
-        // Body by body over its points: each body's state is read once (points of one
-        // body are written by that body only, so the parallel split by bodies is exact).
-        let body = |b: usize, pos: &mut [Vec3], vel: &mut [Vec3], arm: &mut [Vec3]| {
+        let offset = &pts.offset;
+        // Body by body over its contiguous points: each body's state is read once.
+        let body = |b: usize,
+                    range: std::ops::Range<usize>,
+                    pos: &mut [Vec3],
+                    vel: &mut [Vec3],
+                    arm: &mut [Vec3]| {
             let (xb, rb, vb, wb) = (x[b], rot[b], v[b], w[b]);
-            for &p in &members[first[b]..first[b + 1]] {
-                let p = p as usize;
-                let r = mul(&rb, &offset[p]);
-                arm[p] = r;
-                pos[p] = xb + r;
-                vel[p] = vb + cross(&wb, &r);
+            let r = range.clone();
+            for (((p, pv), pa), o) in pos[r.clone()]
+                .iter_mut()
+                .zip(&mut vel[r.clone()])
+                .zip(&mut arm[r.clone()])
+                .zip(&offset[range])
+            {
+                let r = mul(&rb, o);
+                *pa = r;
+                *p = xb + r;
+                *pv = vb + cross(&wb, &r);
             }
         };
         if self.parallel {
-            // Points are not contiguous per body, so the parallel loop works per point.
+            // Tasks of CHUNK points (a body's points may straddle two tasks).
             pts.pos
                 .par_chunks_mut(CHUNK)
                 .zip(pts.vel.par_chunks_mut(CHUNK))
@@ -456,7 +464,7 @@ impl<'m> CentralDifference<'m> {
                 });
         } else {
             for b in 0..x.len() {
-                body(b, &mut pts.pos, &mut pts.vel, &mut pts.arm);
+                body(b, pts.of_body(b), &mut pts.pos, &mut pts.vel, &mut pts.arm);
             }
         }
     }
@@ -541,11 +549,10 @@ impl<'m> CentralDifference<'m> {
         for b in 0..self.x.len() {
             let mut f = self.ext_force[b];
             let mut m = self.ext_moment[b];
-            for &p in &pts.members[pts.first[b]..pts.first[b + 1]] {
-                let p = p as usize;
-                let fp = pts.force[p];
+            let r = pts.of_body(b);
+            for (fp, arm) in pts.force[r.clone()].iter().zip(&pts.arm[r]) {
                 f += fp;
-                m += cross(&pts.arm[p], &fp);
+                m += cross(arm, fp);
             }
             self.force[b] = f;
             self.moment[b] = m;
@@ -734,9 +741,8 @@ impl<'m> CentralDifference<'m> {
                 reaction_moment: self.reaction_moment[b],
             };
         }
-        let nb = self.x.len();
         for (s, node) in state.nodes.iter_mut().enumerate() {
-            let p = nb + s;
+            let p = self.points.index(crate::model::NodeRef::Secondary(s));
             let b = self.points.body[p] as usize;
             let r = self.rot[b] * self.points.offset[p];
             *node = NodeState {

@@ -1,10 +1,15 @@
-//! Points where elements attach: every primary node (a body's centre of gravity,
-//! points 0..n_bodies) and every secondary node (points n_bodies..). A point is
-//! carried rigidly by its body: p = x + R r, v_p = v + omega x (p - x), with r its
-//! offset in the body's principal axes. A force f at p acts on the body as f and
-//! (p - x) x f; `gather` writes that once for every element family.
+//! Points where elements attach: every primary node (a body's centre of gravity) and
+//! every secondary node. A point is carried rigidly by its body: p = x + R r,
+//! v_p = v + omega x (p - x), with r its offset in the body's principal axes. A force f
+//! at p acts on the body as f and (p - x) x f; the gather writes that once for every
+//! element family.
+//!
+//! Points are stored body by body: body b owns the contiguous range
+//! `first[b]..first[b + 1]`, its centre first, then its secondary nodes in deck order,
+//! so the loops over a body's points run over plain slices.
 
-use crate::model::{Model, NodeRef, Vec3};
+use crate::model::{Mat3, Model, NodeRef, Vec3};
+use std::ops::Range;
 
 #[derive(Debug, Clone)]
 pub struct PointSet {
@@ -17,64 +22,64 @@ pub struct PointSet {
     pub arm: Vec<Vec3>,
     /// Force summed on each point in the current evaluation.
     pub force: Vec<Vec3>,
-    /// Points of each body (CSR): body b owns `members[first[b]..first[b + 1]]`, in index order.
+    /// Body b owns points `first[b]..first[b + 1]`.
     pub first: Vec<usize>,
-    pub members: Vec<u32>,
-    pub n_bodies: usize,
+    /// Point index of each primary node (a body's centre) and of each secondary node.
+    primary: Vec<u32>,
+    secondary: Vec<u32>,
 }
 
 impl PointSet {
     /// `to_body[b]` maps world offsets at t = 0 into body b's principal axes.
-    pub fn new(model: &Model, to_body: &[crate::model::Mat3]) -> Self {
+    pub fn new(model: &Model, to_body: &[Mat3]) -> Self {
         let nb = model.bodies.len();
         let n = nb + model.secondary_nodes.len();
-        let mut body = Vec::with_capacity(n);
-        let mut offset = Vec::with_capacity(n);
-        let mut pos = Vec::with_capacity(n);
-        for (b, body_in) in model.bodies.iter().enumerate() {
-            body.push(b as u32);
-            offset.push(Vec3::zeros());
-            pos.push(body_in.position);
+        let mut on_body: Vec<Vec<usize>> = vec![vec![]; nb];
+        for (s, node) in model.secondary_nodes.iter().enumerate() {
+            on_body[node.body].push(s);
         }
-        for s in &model.secondary_nodes {
-            body.push(s.body as u32);
-            offset.push(to_body[s.body] * (s.position - model.bodies[s.body].position));
-            pos.push(s.position);
-        }
-        let mut counts = vec![0usize; nb + 1];
-        for &b in &body {
-            counts[b as usize + 1] += 1;
-        }
-        for b in 0..nb {
-            counts[b + 1] += counts[b];
-        }
-        let mut fill = counts.clone();
-        let mut members = vec![0u32; n];
-        for (p, &b) in body.iter().enumerate() {
-            members[fill[b as usize]] = p as u32;
-            fill[b as usize] += 1;
-        }
-        let arm = (0..n)
-            .map(|p| pos[p] - model.bodies[body[p] as usize].position)
-            .collect();
-        PointSet {
-            body,
-            offset,
-            pos,
+        let mut set = PointSet {
+            body: Vec::with_capacity(n),
+            offset: Vec::with_capacity(n),
+            pos: Vec::with_capacity(n),
             vel: vec![Vec3::zeros(); n],
-            arm,
+            arm: Vec::with_capacity(n),
             force: vec![Vec3::zeros(); n],
-            first: counts,
-            members,
-            n_bodies: nb,
+            first: Vec::with_capacity(nb + 1),
+            primary: vec![0; nb],
+            secondary: vec![0; model.secondary_nodes.len()],
+        };
+        for (b, body) in model.bodies.iter().enumerate() {
+            set.first.push(set.body.len());
+            set.primary[b] = set.body.len() as u32;
+            set.push(b, Vec3::zeros(), body.position, Vec3::zeros());
+            for &s in &on_body[b] {
+                let p = model.secondary_nodes[s].position;
+                set.secondary[s] = set.body.len() as u32;
+                set.push(b, to_body[b] * (p - body.position), p, p - body.position);
+            }
         }
+        set.first.push(set.body.len());
+        set
+    }
+
+    fn push(&mut self, body: usize, offset: Vec3, pos: Vec3, arm: Vec3) {
+        self.body.push(body as u32);
+        self.offset.push(offset);
+        self.pos.push(pos);
+        self.arm.push(arm);
     }
 
     pub fn index(&self, node: NodeRef) -> usize {
         match node {
-            NodeRef::Primary(b) => b,
-            NodeRef::Secondary(s) => self.n_bodies + s,
+            NodeRef::Primary(b) => self.primary[b] as usize,
+            NodeRef::Secondary(s) => self.secondary[s] as usize,
         }
+    }
+
+    /// The points of body b.
+    pub fn of_body(&self, b: usize) -> Range<usize> {
+        self.first[b]..self.first[b + 1]
     }
 
     pub fn len(&self) -> usize {
