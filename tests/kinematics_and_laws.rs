@@ -243,3 +243,70 @@ fn tension_only_with_slack_and_tabulated_law_equal_linear_law() {
     // Elastic rebound: after release, the mass moves back at 1 m/s.
     assert!((v_lin + 1.0).abs() < 1e-3, "{v_lin}");
 }
+
+/// Free fall: under constant gravity the central-difference scheme is exact,
+/// x = x0 + v0 t + g t^2 / 2 and v = v0 + g t at every step, with the work of gravity
+/// equal to the kinetic energy gained.
+#[test]
+fn free_fall_under_gravity_is_exact() {
+    let g = Vec3::new(0.3, -1.2, -9.80665);
+    let mut mb = ModelBuilder::new("free fall", 1.0, Some(1e-3));
+    mb.model.solution.gravity = g;
+    let b = mb.body(
+        Vec3::new(1.0, 2.0, 3.0),
+        2.5,
+        Mat3::from_diagonal(&Vec3::new(0.1, 0.2, 0.3)),
+    );
+    let v0 = Vec3::new(0.5, 0.0, 4.0);
+    mb.model.bodies[b].velocity = v0;
+    let model = mb.build();
+    let mut s = CentralDifference::new(&model, 1e-3);
+    for _ in 0..1000 {
+        s.step();
+        let t = s.time();
+        let x = Vec3::new(1.0, 2.0, 3.0) + v0 * t + 0.5 * g * t * t;
+        assert!((s.x[b] - x).norm() < 1e-12, "t = {t}");
+        assert!((s.v[b] - (v0 + g * t)).norm() < 1e-12);
+    }
+    let e = s.energies();
+    assert!((e.external_work - (e.kinetic - 0.5 * 2.5 * v0.norm_squared())).abs() < 1e-9);
+    assert!(e.balance_error.abs() < 1e-9);
+}
+
+/// A force F applied at a secondary node at arm r from the centre of a free body at
+/// rest: a = F / m and alpha = I^-1 (r x F) at t = 0 (Newton-Euler), with the moment
+/// load M adding I^-1 M.
+#[test]
+fn loads_at_a_secondary_node_act_as_force_and_moment_on_the_body() {
+    let inertia = Mat3::new(0.4, -0.05, 0.0, -0.05, 0.3, 0.02, 0.0, 0.02, 0.5);
+    let mut mb = ModelBuilder::new("load", 1.0, Some(1e-4));
+    let b = mb.body(Vec3::new(0.1, 0.0, 0.2), 3.0, inertia);
+    let node = mb.node(b, Vec3::new(0.3, 0.1, 0.2));
+    let c = mb.curve(&[0.0, 1.0], &[1.0, 1.0], Extrapolation::Hold);
+    let force = Vec3::new(2.0, -1.0, 4.0);
+    let moment_z = 0.7;
+    for (dof, value) in [(0, force.x), (1, force.y), (2, force.z), (5, moment_z)] {
+        mb.model.loads.push(hsm::model::AppliedLoad {
+            node,
+            dof,
+            function: TimeFunction {
+                curve: c,
+                value_scale: value,
+                time_scale: 1.0,
+                time_start: 0.0,
+            },
+        });
+    }
+    let model = mb.build();
+    let mut s = CentralDifference::new(&model, 1e-4);
+    let mut state = s.new_state();
+    s.fill_state(&mut state);
+    let r = Vec3::new(0.2, 0.1, 0.0);
+    let alpha = inertia.try_inverse().unwrap() * (r.cross(&force) + Vec3::new(0.0, 0.0, moment_z));
+    assert!((state.bodies[0].acceleration - force / 3.0).norm() < 1e-14);
+    assert!(
+        (state.bodies[0].angular_acceleration - alpha).norm() < 1e-12,
+        "{}",
+        state.bodies[0].angular_acceleration
+    );
+}
