@@ -80,27 +80,6 @@ pub struct CentralDifference<'m> {
     planar: Vec<[f64; 3]>,
 }
 
-/// The serial spring loop: evaluate, scatter onto the points, and sum the damping power
-/// per task of CHUNK springs (the parallel path sums in the same grouping).
-#[inline(always)]
-fn serial_springs<F>(out: &mut [SpringOut], pts: &mut PointSet, evaluate: F) -> f64
-where
-    F: Fn(usize, &[Vec3], &[Vec3], &mut SpringOut) -> [usize; 2],
-{
-    let mut power = 0.0;
-    for (c, chunk) in out.chunks_mut(CHUNK).enumerate() {
-        let mut part = 0.0;
-        for (k, o) in chunk.iter_mut().enumerate() {
-            let [a, b] = evaluate(c * CHUNK + k, &pts.pos, &pts.vel, o);
-            part += o.damping_force * o.rate;
-            pts.force[a] += o.force_vector;
-            pts.force[b] += -o.force_vector;
-        }
-        power += part;
-    }
-    power
-}
-
 /// Principal moments and axes (a proper rotation) of a symmetric inertia tensor.
 pub fn principal_axes(inertia: &Mat3) -> (Vec3, Mat3) {
     let eig = SymmetricEigen::new(*inertia);
@@ -509,17 +488,35 @@ impl<'m> CentralDifference<'m> {
                     }
                 });
         } else {
-            pts.force.fill(Vec3::zeros());
-            // The same loop twice, with and without the law dispatch.
-            let power = if springs.all_linear_two_way {
-                serial_springs(&mut self.spring_out, pts, |i, p, v, o| {
-                    springs.evaluate_linear_into(i, p, v, o)
-                })
-            } else {
-                serial_springs(&mut self.spring_out, pts, |i, p, v, o| {
-                    springs.evaluate_into(i, p, v, curves, o)
-                })
-            };
+            // Evaluate every spring into its slot, then gather each point's forces from
+            // its incidence list: no point is read-modified-written by consecutive
+            // springs (legs that share a point would chain through the store buffer),
+            // and the arithmetic is the parallel path's, term for term.
+            let (pos, vel) = (&pts.pos, &pts.vel);
+            let mut power = 0.0;
+            for (c, out) in self.spring_out.chunks_mut(CHUNK).enumerate() {
+                let mut part = 0.0;
+                if springs.all_linear_two_way {
+                    for (k, o) in out.iter_mut().enumerate() {
+                        springs.evaluate_linear_into(c * CHUNK + k, pos, vel, o);
+                        part += o.damping_force * o.rate;
+                    }
+                } else {
+                    for (k, o) in out.iter_mut().enumerate() {
+                        springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
+                        part += o.damping_force * o.rate;
+                    }
+                }
+                power += part;
+            }
+            let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
+            for (p, f) in pts.force.iter_mut().enumerate() {
+                let mut acc = Vec3::zeros();
+                for &(i, sign) in &inc[first[p]..first[p + 1]] {
+                    acc += sign * out[i as usize].force_vector;
+                }
+                *f = acc;
+            }
             self.damping_power = power;
         }
     }
