@@ -76,7 +76,7 @@ fn hexapod_chain_needs_the_re_estimate_and_reaches_the_reference_with_it() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("decks/chain_n8.hsm");
     let mut model = read_file(&path).unwrap().model;
     model.solution.dt = None;
-    let report = hsm::solver::run(&model, &mut Discard, &mut |_, _| {}).unwrap();
+    let report = hsm::solver::run(&model, &mut hsm::output::Discard, &mut |_, _| {}).unwrap();
     let head = &report.state.bodies[8];
     eprintln!(
         "chain_n8.hsm, DT blank: {} steps, {} step changes; head x {:.6}, rotation {:.6}",
@@ -85,24 +85,6 @@ fn hexapod_chain_needs_the_re_estimate_and_reaches_the_reference_with_it() {
     assert!(report.step_control.changes >= 1 && report.state.step < 500);
     assert!((head.position.x + 1.7720991).abs() < 1e-3);
     assert!((head.planar_angles[1] - 7.4310527).abs() < 1e-2);
-}
-
-struct Discard;
-
-impl hsm::output::ResultSink for Discard {
-    fn begin(&mut self, _: &hsm::model::Model, _: &hsm::state::Summary) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn record(&mut self, _: &hsm::state::State, _: hsm::state::Due) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn finish(
-        &mut self,
-        _: &hsm::state::State,
-        _: &hsm::state::Termination,
-    ) -> std::io::Result<()> {
-        Ok(())
-    }
 }
 
 #[test]

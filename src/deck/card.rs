@@ -451,7 +451,9 @@ impl Field {
         true
     }
 
-    pub fn real(&self, sink: &mut Sink) -> V<f64> {
+    /// The field's text for a number: Blank, Bad (spoiled or not ASCII, already
+    /// reported), or the characters.
+    fn number_text(&self, sink: &mut Sink) -> V<String> {
         if self.spoiled {
             return V::Bad;
         }
@@ -461,7 +463,15 @@ impl Field {
         if !self.ascii(sink) {
             return V::Bad;
         }
-        let t: String = self.chars.iter().collect();
+        V::Val(self.chars.iter().collect())
+    }
+
+    pub fn real(&self, sink: &mut Sink) -> V<f64> {
+        let t = match self.number_text(sink) {
+            V::Val(t) => t,
+            V::Blank => return V::Blank,
+            V::Bad => return V::Bad,
+        };
         match parse_real(&t) {
             Ok(v) => V::Val(v),
             Err(e) => {
@@ -480,16 +490,11 @@ impl Field {
     }
 
     pub fn int(&self, sink: &mut Sink) -> V<i64> {
-        if self.spoiled {
-            return V::Bad;
-        }
-        if self.is_blank() {
-            return V::Blank;
-        }
-        if !self.ascii(sink) {
-            return V::Bad;
-        }
-        let t: String = self.chars.iter().collect();
+        let t = match self.number_text(sink) {
+            V::Val(t) => t,
+            V::Blank => return V::Blank,
+            V::Bad => return V::Bad,
+        };
         match parse_int(&t) {
             Ok(v) => V::Val(v),
             Err(e) => {

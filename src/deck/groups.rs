@@ -385,6 +385,18 @@ fn no_cards(s: &Section, group: &'static str, what: &str, sink: &mut Sink) {
     );
 }
 
+/// E114: the first card of a two-card record has no second card before the group ends.
+fn missing_second_card(
+    c: &Card,
+    group: &'static str,
+    message: String,
+    expected: &str,
+    sink: &mut Sink,
+) {
+    let end = c.chars.iter().rposition(|&ch| ch != ' ').unwrap_or(0) + 1;
+    sink.error("E114", &c.loc(1, end, group, ""), message, expected);
+}
+
 fn extra_card(card: &Card, group: &'static str, what: &str, sink: &mut Sink) {
     sink.error(
         "E117",
@@ -625,19 +637,16 @@ fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             fixed_loc: f[5].loc.clone(),
         };
         match pair.get(1) {
-            None => {
-                let c = &pair[0];
-                let end = c.chars.iter().rposition(|&ch| ch != ' ').unwrap_or(0) + 1;
-                sink.error(
-                    "E114",
-                    &c.loc(1, end, G, ""),
-                    format!(
-                        "primary node {} has no inertia card (the group ends here)",
-                        id.map(|i| i.to_string()).unwrap_or("?".into())
-                    ),
-                    "a second card IXX IYY IZZ IXY IYZ IZX after every node card",
-                );
-            }
+            None => missing_second_card(
+                &pair[0],
+                G,
+                format!(
+                    "primary node {} has no inertia card (the group ends here)",
+                    id.map(|i| i.to_string()).unwrap_or("?".into())
+                ),
+                "a second card IXX IYY IZZ IXY IYZ IZX after every node card",
+                sink,
+            ),
             Some(c2) => {
                 let g = split(c2, G, PRIMARY2, false, sink);
                 let v: Vec<Option<f64>> = g.iter().map(|x| opt_real(x, 0.0, sink)).collect();
@@ -818,19 +827,16 @@ fn spring(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             damping: 0.0,
         };
         match pair.get(1) {
-            None => {
-                let c = &pair[0];
-                let end = c.chars.iter().rposition(|&ch| ch != ' ').unwrap_or(0) + 1;
-                sink.error(
-                    "E114",
-                    &c.loc(1, end, G, ""),
-                    format!(
-                        "spring {} has no law card (the group ends here)",
-                        id.map(|i| i.to_string()).unwrap_or("?".into())
-                    ),
-                    "a second card K LCID SCALE C after every spring card",
-                );
-            }
+            None => missing_second_card(
+                &pair[0],
+                G,
+                format!(
+                    "spring {} has no law card (the group ends here)",
+                    id.map(|i| i.to_string()).unwrap_or("?".into())
+                ),
+                "a second card K LCID SCALE C after every spring card",
+                sink,
+            ),
             Some(c2) => {
                 let g = split(c2, G, SPRING2, false, sink);
                 let k = opt_real(&g[0], 0.0, sink);

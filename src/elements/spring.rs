@@ -89,16 +89,10 @@ impl SpringGroup {
             Law::Linear(k) => k,
             Law::Tabulated { .. } => 0.0,
         };
-        let [a, b] = p.ends;
-        let (a, b) = (a as usize, b as usize);
-        let d = pos[b] - pos[a];
-        let length = d.norm();
-        if length == 0.0 {
+        let Some((length, u, rate)) = kinematics(p, pos, vel) else {
             *o = SpringOut::default();
-            return [a, b];
-        }
-        let u = d * (1.0 / length);
-        let rate = u.dot(&(vel[b] - vel[a]));
+            return ends(p);
+        };
         let fd = p.damping * rate;
         let force = k * (length - p.free_length) + fd;
         *o = SpringOut {
@@ -108,7 +102,7 @@ impl SpringGroup {
             damping_force: fd,
             force_vector: u * force,
         };
-        [a, b]
+        ends(p)
     }
 
     pub fn len(&self) -> usize {
@@ -138,18 +132,10 @@ impl SpringGroup {
         o: &mut SpringOut,
     ) -> [usize; 2] {
         let p = &self.params[i];
-        let [a, b] = p.ends;
-        let (a, b) = (a as usize, b as usize);
-        let d = pos[b] - pos[a];
-        let length = d.norm();
-        // A zero length leaves the direction undefined: no force acts then (the reader
-        // refuses zero initial lengths, so this only arises mid-run).
-        if length == 0.0 {
+        let Some((length, u, rate)) = kinematics(p, pos, vel) else {
             *o = SpringOut::default();
-            return [a, b];
-        }
-        let u = d * (1.0 / length);
-        let rate = u.dot(&(vel[b] - vel[a]));
+            return ends(p);
+        };
         let e = length - p.free_length;
         let c = p.damping;
         let (force, damping_force) = match (p.action, p.law) {
@@ -189,7 +175,7 @@ impl SpringGroup {
             damping_force,
             force_vector: u * force,
         };
-        [a, b]
+        ends(p)
     }
 
     /// Strain energy of spring `i` at the length of its evaluation `o`.
@@ -226,6 +212,27 @@ impl SpringGroup {
             Law::Tabulated { curve, scale } => scale.abs() * curves[curve].max_abs_slope(),
         }
     }
+}
+
+/// The two point indices of a spring.
+#[inline(always)]
+fn ends(p: &SpringParams) -> [usize; 2] {
+    [p.ends[0] as usize, p.ends[1] as usize]
+}
+
+/// Length, unit direction and elongation rate of a spring; None at zero length, where
+/// the direction is undefined and no force acts (the reader refuses zero initial
+/// lengths, so this only arises mid-run).
+#[inline(always)]
+fn kinematics(p: &SpringParams, pos: &[Vec3], vel: &[Vec3]) -> Option<(f64, Vec3, f64)> {
+    let [a, b] = ends(p);
+    let d = pos[b] - pos[a];
+    let length = d.norm();
+    if length == 0.0 {
+        return None;
+    }
+    let u = d * (1.0 / length);
+    Some((length, u, u.dot(&(vel[b] - vel[a]))))
 }
 
 fn law_of(s: &Spring) -> Law {

@@ -133,3 +133,19 @@ pub(crate) fn check_state(
     }
     Ok(())
 }
+
+/// A sink that writes nothing: for benchmarks, tests, and programs that only want the
+/// final state a run returns.
+pub struct Discard;
+
+impl ResultSink for Discard {
+    fn begin(&mut self, _: &Model, _: &Summary) -> io::Result<()> {
+        Ok(())
+    }
+    fn record(&mut self, _: &State, _: Due) -> io::Result<()> {
+        Ok(())
+    }
+    fn finish(&mut self, _: &State, _: &Termination) -> io::Result<()> {
+        Ok(())
+    }
+}
