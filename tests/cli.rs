@@ -162,3 +162,40 @@ fn every_command_has_help() {
         assert!(String::from_utf8_lossy(&o.stdout).contains("Usage"));
     }
 }
+
+#[test]
+fn with_dt_blank_the_listing_reports_how_the_step_followed_the_estimate() {
+    // The peer chain with DT blank: its critical step falls as the head turns (see
+    // tests/time_step_limit.rs), so the run lowers its step once.
+    let text = std::fs::read_to_string(deck("chain_n8.hsm")).unwrap();
+    let text = text.replacen("      0.25      1E-5 ", "      0.25           ", 1);
+    let dir = scratch("blank-dt");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("chain_auto.hsm");
+    std::fs::write(&path, text).unwrap();
+    let out = dir.join("out");
+    let o = hsm()
+        .args(["run", "-q"])
+        .arg(&path)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let listing = std::fs::read_to_string(out.join("chain_auto.lst")).unwrap();
+    assert!(
+        listing.contains("the time step followed the critical estimate 1 time: between"),
+        "{listing}"
+    );
+    let last = std::fs::read_to_string(out.join("bodies.csv")).unwrap();
+    let t: f64 = last
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap();
+    assert_eq!(t, 0.25, "the last step lands on the end time");
+}

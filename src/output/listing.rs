@@ -94,6 +94,8 @@ struct Ctx {
 pub struct Listing<W: Write = BufWriter<File>> {
     out: W,
     ctx: Option<Ctx>,
+    /// Step changes during the run: count, smallest and largest step, last change time.
+    step_changes: (u64, f64, f64, f64),
 }
 
 impl Listing<BufWriter<File>> {
@@ -174,7 +176,11 @@ fn kind_name(k: MotionKind) -> &'static str {
 
 impl<W: Write> Listing<W> {
     pub fn new(out: W) -> Self {
-        Listing { out, ctx: None }
+        Listing {
+            out,
+            ctx: None,
+            step_changes: (0, 0.0, 0.0, 0.0),
+        }
     }
 
     pub fn into_inner(self) -> W {
@@ -989,7 +995,33 @@ impl<W: Write> ResultSink for Listing<W> {
             .as_ref()
             .map(|c| (state.time, c.labels.time.clone()));
         write_termination(&mut self.out, time, termination)?;
+        let (n, smallest, largest, last) = self.step_changes;
+        if n > 0 {
+            let unit = self
+                .ctx
+                .as_ref()
+                .map(|c| c.labels.time.clone())
+                .unwrap_or_default();
+            writeln!(
+                self.out,
+                "  the time step followed the critical estimate {n} time{}: between{} and{} [{unit}], last at t ={}",
+                if n == 1 { "" } else { "s" },
+                Sci(smallest),
+                Sci(largest),
+                Sci(last)
+            )?;
+        }
         self.out.flush()
+    }
+
+    fn time_step(&mut self, t: f64, dt: f64) -> io::Result<()> {
+        let (n, lo, hi, _) = self.step_changes;
+        self.step_changes = if n == 0 {
+            (1, dt, dt, t)
+        } else {
+            (n + 1, lo.min(dt), hi.max(dt), t)
+        };
+        Ok(())
     }
 }
 

@@ -30,6 +30,13 @@ pub trait ResultSink {
     fn begin(&mut self, model: &Model, summary: &Summary) -> io::Result<()>;
     fn record(&mut self, state: &State, due: Due) -> io::Result<()>;
     fn finish(&mut self, state: &State, termination: &Termination) -> io::Result<()>;
+
+    /// The run changed its time step to `dt` at time `t` (it follows the critical
+    /// estimate when the deck leaves DT blank). Writers that do not report it ignore it.
+    fn time_step(&mut self, t: f64, dt: f64) -> io::Result<()> {
+        let _ = (t, dt);
+        Ok(())
+    }
 }
 
 /// All results of one run in one folder: `<deck_stem>.lst`, `<deck_stem>.hsp`,
@@ -96,6 +103,10 @@ impl ResultSink for OutputFolder {
             self.csv.record(state, due),
             self.plot.record(state, due),
         ])
+    }
+
+    fn time_step(&mut self, t: f64, dt: f64) -> io::Result<()> {
+        self.listing.time_step(t, dt)
     }
 
     fn finish(&mut self, state: &State, termination: &Termination) -> io::Result<()> {

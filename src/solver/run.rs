@@ -194,6 +194,7 @@ pub fn run(
     };
     let mut largest_energy: f64 = 0.0;
     let mut termination = Termination::Normal;
+    let mut reported_changes = 0;
     let progress_every = (summary.steps / 200).max(1);
     loop {
         let t = cd.time();
@@ -236,6 +237,10 @@ pub fn run(
             termination = Termination::Failed(message);
             cd.fill_state(&mut state);
             break;
+        }
+        if recheck && adapt.changes > reported_changes {
+            reported_changes = adapt.changes;
+            sink.time_step(cd.time(), cd.dt)?;
         }
         // Land on the end time exactly.
         if t + cd.dt > end {
