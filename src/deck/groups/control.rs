@@ -1,0 +1,138 @@
+//! *TITLE, *UNITS and *CONTROL.
+
+use super::super::card::{Section, V, split};
+use super::super::diagnostic::Sink;
+use super::fields::*;
+use super::layouts::*;
+use super::*;
+use crate::model::{Units, Vec3};
+
+pub(super) fn title(s: &Section, raw: &mut Raw, sink: &mut Sink) {
+    const G: &str = "*TITLE";
+    let Some(card) = s.cards.first() else {
+        sink.error(
+            "E116",
+            &s.header.whole(G),
+            "*TITLE is followed by no title card",
+            "a card with the title text in columns 1-80",
+        );
+        raw.title = Some(String::new());
+        return;
+    };
+    let f = split(card, G, TITLE, true, sink);
+    raw.title = Some(f[0].text(sink));
+    if let Some(c) = s.cards.get(1) {
+        extra_card(c, G, "the title is one card", sink);
+    }
+}
+
+pub(super) fn units(s: &Section, raw: &mut Raw, sink: &mut Sink) {
+    const G: &str = "*UNITS";
+    let Some(card) = s.cards.first() else {
+        no_cards(
+            s,
+            G,
+            "a card with the length, mass, time and force unit names",
+            sink,
+        );
+        return;
+    };
+    let f = split(card, G, UNITS, false, sink);
+    let d = Units::default();
+    let pick = |t: String, d: String| if t.is_empty() { d } else { t };
+    raw.units = Some(Units {
+        length: pick(f[0].text(sink), d.length),
+        mass: pick(f[1].text(sink), d.mass),
+        time: pick(f[2].text(sink), d.time),
+        force: pick(f[3].text(sink), d.force),
+    });
+    if let Some(c) = s.cards.get(1) {
+        extra_card(c, G, "*UNITS has one card", sink);
+    }
+}
+
+pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
+    const G: &str = "*CONTROL";
+    let mut c = Control {
+        end_time: None,
+        dt: None,
+        dt_fraction: 0.9,
+        print: None,
+        output: None,
+        plot: None,
+        gravity: Vec3::zeros(),
+        g_unit: 9.80665,
+        parallel_threshold: 4096,
+    };
+    let Some(card) = s.cards.first() else {
+        no_cards(s, G, "a card with at least the end time TEND", sink);
+        raw.control = Some(c);
+        return;
+    };
+    let f = split(card, G, CONTROL1, false, sink);
+    let end = req_real(&f[0], "the end time of the run, > 0", sink);
+    c.end_time = positive(&f[0], end, "an end time > 0", sink);
+    if let Some(Some(dt)) = blank_real(&f[1], sink) {
+        c.dt = positive(
+            &f[1],
+            Some(dt),
+            "a time step > 0, or blank for DTFRAC x critical step",
+            sink,
+        );
+    }
+    if let Some(fr) = opt_real(&f[2], 0.9, sink) {
+        if fr > 0.0 && fr <= 1.0 {
+            c.dt_fraction = fr;
+        } else {
+            range(
+                &f[2],
+                format!("DTFRAC = {fr} is not in (0, 1]"),
+                "a fraction 0 < DTFRAC <= 1 (default 0.9)",
+                sink,
+            );
+        }
+    }
+    let iv = |k: usize, sink: &mut Sink| -> Option<f64> {
+        match blank_real(&f[k], sink) {
+            Some(Some(v)) => positive(
+                &f[k],
+                Some(v),
+                "an interval > 0, or blank for the default",
+                sink,
+            ),
+            _ => None,
+        }
+    };
+    c.print = iv(3, sink);
+    c.output = iv(4, sink);
+    c.plot = iv(5, sink);
+    if let Some(card) = s.cards.get(1) {
+        let f = split(card, G, CONTROL2, false, sink);
+        for (k, fk) in f.iter().take(3).enumerate() {
+            c.gravity[k] = opt_real(fk, 0.0, sink).unwrap_or(0.0);
+        }
+        let gu = opt_real(&f[3], 9.80665, sink);
+        if let Some(g) = positive(
+            &f[3],
+            gu,
+            "standard gravity in deck units, > 0 (9.80665 in SI)",
+            sink,
+        ) {
+            c.g_unit = g;
+        }
+        match f[4].int(sink) {
+            V::Val(n) if n >= 0 => c.parallel_threshold = n as usize,
+            V::Val(n) => range(
+                &f[4],
+                format!("NPAR = {n} must be >= 0"),
+                "an element count >= 0 (default 4096)",
+                sink,
+            ),
+            _ => {}
+        }
+    }
+    if let Some(card) = s.cards.get(2) {
+        extra_card(card, G, "*CONTROL has two cards", sink);
+    }
+    raw.control = Some(c);
+}

@@ -1,0 +1,175 @@
+//! Field-level readers and checks shared by the card groups: required and optional
+//! numbers, ids and codes, ranges, and the group-level errors.
+
+use super::super::card::{Card, Field, Section, V};
+use super::super::diagnostic::Sink;
+
+pub(super) fn missing(f: &Field, what: &str, sink: &mut Sink) {
+    sink.error(
+        "E112",
+        &f.loc,
+        format!("missing required field {}: {what}", f.loc.field),
+        what.to_string(),
+    );
+}
+
+pub(super) fn range(f: &Field, msg: String, expected: &str, sink: &mut Sink) {
+    sink.error("E113", &f.value_loc(), msg, expected.to_string());
+}
+
+/// Required real.
+pub(super) fn req_real(f: &Field, what: &str, sink: &mut Sink) -> Option<f64> {
+    match f.real(sink) {
+        V::Val(v) => Some(v),
+        V::Blank => {
+            missing(f, what, sink);
+            None
+        }
+        V::Bad => None,
+    }
+}
+
+/// Real with a default for blank; None when unreadable.
+pub(super) fn opt_real(f: &Field, default: f64, sink: &mut Sink) -> Option<f64> {
+    match f.real(sink) {
+        V::Val(v) => Some(v),
+        V::Blank => Some(default),
+        V::Bad => None,
+    }
+}
+
+/// Real or blank (Some(None)); None when unreadable.
+pub(super) fn blank_real(f: &Field, sink: &mut Sink) -> Option<Option<f64>> {
+    match f.real(sink) {
+        V::Val(v) => Some(Some(v)),
+        V::Blank => Some(None),
+        V::Bad => None,
+    }
+}
+
+/// Required id: integer 1..=4294967295.
+pub(super) fn req_id(f: &Field, what: &str, sink: &mut Sink) -> Option<u32> {
+    match f.int(sink) {
+        V::Val(v) if v >= 1 && v <= u32::MAX as i64 => Some(v as u32),
+        V::Val(v) => {
+            range(
+                f,
+                format!("id {v} out of range"),
+                "an id from 1 to 4294967295",
+                sink,
+            );
+            None
+        }
+        V::Blank => {
+            missing(f, what, sink);
+            None
+        }
+        V::Bad => None,
+    }
+}
+
+/// Optional id: blank or 0 means none.
+pub(super) fn opt_id(f: &Field, sink: &mut Sink) -> Option<Option<u32>> {
+    match f.int(sink) {
+        V::Val(0) | V::Blank => Some(None),
+        V::Val(v) if v >= 1 && v <= u32::MAX as i64 => Some(Some(v as u32)),
+        V::Val(v) => {
+            range(
+                f,
+                format!("id {v} out of range"),
+                "blank, 0 or an id from 1 to 4294967295",
+                sink,
+            );
+            None
+        }
+        V::Bad => None,
+    }
+}
+
+/// Small integer code among `allowed`, blank = `default`.
+pub(super) fn code(
+    f: &Field,
+    allowed: &[i64],
+    default: i64,
+    expected: &str,
+    sink: &mut Sink,
+) -> Option<i64> {
+    match f.int(sink) {
+        V::Blank => Some(default),
+        V::Val(v) if allowed.contains(&v) => Some(v),
+        V::Val(v) => {
+            range(
+                f,
+                format!("{} = {v} is not allowed", f.loc.field),
+                expected,
+                sink,
+            );
+            None
+        }
+        V::Bad => None,
+    }
+}
+
+/// Required code among `allowed`.
+pub(super) fn req_code(f: &Field, allowed: &[i64], expected: &str, sink: &mut Sink) -> Option<i64> {
+    if f.is_blank() && !f.spoiled {
+        missing(f, expected, sink);
+        return None;
+    }
+    code(f, allowed, 0, expected, sink)
+}
+
+pub(super) fn positive(f: &Field, v: Option<f64>, what: &str, sink: &mut Sink) -> Option<f64> {
+    match v {
+        Some(x) if x > 0.0 => Some(x),
+        Some(x) => {
+            range(f, format!("{} = {x} must be > 0", f.loc.field), what, sink);
+            None
+        }
+        None => None,
+    }
+}
+
+pub(super) fn nonneg(f: &Field, v: Option<f64>, what: &str, sink: &mut Sink) -> Option<f64> {
+    match v {
+        Some(x) if x >= 0.0 => Some(x),
+        Some(x) => {
+            range(f, format!("{} = {x} must be >= 0", f.loc.field), what, sink);
+            None
+        }
+        None => None,
+    }
+}
+
+/// Reports a group that needs at least one card but has none.
+pub(super) fn no_cards(s: &Section, group: &'static str, what: &str, sink: &mut Sink) {
+    sink.error(
+        "E114",
+        &s.header.whole(group),
+        format!("{group} is followed by no data card"),
+        what.to_string(),
+    );
+}
+
+/// E114: the first card of a two-card record has no second card before the group ends.
+pub(super) fn missing_second_card(
+    c: &Card,
+    group: &'static str,
+    message: String,
+    expected: &str,
+    sink: &mut Sink,
+) {
+    let end = c.chars.iter().rposition(|&ch| ch != ' ').unwrap_or(0) + 1;
+    sink.error("E114", &c.loc(1, end, group, ""), message, expected);
+}
+
+pub(super) fn extra_card(card: &Card, group: &'static str, what: &str, sink: &mut Sink) {
+    sink.error(
+        "E117",
+        &card.whole(group),
+        format!("extra card in {group}: {what}"),
+        "a new header card before further data",
+    );
+}
+
+pub(super) const DOF_EXPECTED: &str = "1 X, 2 Y, 3 Z, 4 RX, 5 RY, 6 RZ";

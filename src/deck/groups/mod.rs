@@ -1,0 +1,202 @@
+//! Card groups: the card layouts of every group and their field-level checks.
+//! Produces raw records (user ids, values, locations); `check` resolves them.
+
+mod control;
+mod curve;
+mod fields;
+mod layouts;
+mod motion;
+mod nodes;
+mod requests;
+mod spring;
+
+use control::{control, title, units};
+use curve::curve;
+use motion::{load, motion, velocity};
+use nodes::{primary, secondary};
+use requests::{output, plot};
+use spring::spring;
+
+use super::card::Section;
+use super::diagnostic::{Loc, Sink};
+use crate::model::{Mat3, Units, Vec3};
+
+#[derive(Debug, Clone)]
+pub struct Control {
+    pub end_time: Option<f64>,
+    pub dt: Option<f64>,
+    pub dt_fraction: f64,
+    pub print: Option<f64>,
+    pub output: Option<f64>,
+    pub plot: Option<f64>,
+    pub gravity: Vec3,
+    pub g_unit: f64,
+    pub parallel_threshold: usize,
+}
+
+#[derive(Debug, Clone)]
+pub struct Primary {
+    pub id: Option<u32>,
+    pub id_loc: Loc,
+    /// None when a coordinate was unreadable.
+    pub position: Option<Vec3>,
+    pub mass: Option<f64>,
+    pub mass_loc: Loc,
+    /// None when a field of the second card was unreadable or the card is missing.
+    pub inertia: Option<Mat3>,
+    pub inertia_loc: Loc,
+    pub fixed: [bool; 6],
+    pub fixed_loc: Loc,
+}
+
+#[derive(Debug, Clone)]
+pub struct Secondary {
+    pub id: Option<u32>,
+    pub id_loc: Loc,
+    pub parent: Option<u32>,
+    pub parent_loc: Loc,
+    /// None when a coordinate was unreadable.
+    pub position: Option<Vec3>,
+}
+
+#[derive(Debug, Clone)]
+pub struct RawCurve {
+    pub id: Option<u32>,
+    pub id_loc: Loc,
+    pub linear: bool,
+    pub x: Vec<f64>,
+    pub y: Vec<f64>,
+    /// Location of each point's abscissa field.
+    pub x_locs: Vec<Loc>,
+    /// All point fields read and the count matched.
+    pub complete: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct RawSpring {
+    pub id: Option<u32>,
+    pub id_loc: Loc,
+    pub nodes: [Option<u32>; 2],
+    pub node_locs: [Loc; 2],
+    pub action: u8,
+    /// Outer None: unreadable; inner None: blank (initial distance).
+    pub free_length: Option<Option<f64>>,
+    pub free_length_loc: Loc,
+    pub slack: f64,
+    pub stiffness: f64,
+    /// Curve id (None: linear).
+    pub curve: Option<u32>,
+    pub curve_loc: Loc,
+    pub scale: f64,
+    pub damping: f64,
+}
+
+#[derive(Debug, Clone)]
+pub struct RawFunction {
+    pub curve: Option<u32>,
+    pub curve_loc: Loc,
+    pub value_scale: f64,
+    pub time_scale: f64,
+    pub time_start: f64,
+    pub in_g: bool,
+}
+
+#[derive(Debug, Clone)]
+pub struct RawMotion {
+    pub node: Option<u32>,
+    pub node_loc: Loc,
+    pub dof: Option<usize>,
+    pub dof_loc: Loc,
+    pub kind: u8,
+    pub function: RawFunction,
+}
+
+#[derive(Debug, Clone)]
+pub struct RawVelocity {
+    pub node: Option<u32>,
+    pub node_loc: Loc,
+    pub v: [f64; 6],
+    pub v_locs: Vec<Loc>,
+}
+
+#[derive(Debug, Clone)]
+pub struct RawLoad {
+    pub node: Option<u32>,
+    pub node_loc: Loc,
+    pub dof: Option<usize>,
+    pub function: RawFunction,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum OutKind {
+    Body,
+    Node,
+    Spring,
+}
+
+#[derive(Debug, Clone)]
+pub struct RawOutput {
+    pub kind: OutKind,
+    pub ids: Vec<(u32, Loc)>,
+}
+
+/// Everything the groups held, before cross-checks.
+#[derive(Debug, Default)]
+pub struct Raw {
+    pub title: Option<String>,
+    pub units: Option<Units>,
+    pub control: Option<Control>,
+    pub primaries: Vec<Primary>,
+    pub secondaries: Vec<Secondary>,
+    pub curves: Vec<RawCurve>,
+    pub springs: Vec<RawSpring>,
+    pub motions: Vec<RawMotion>,
+    pub velocities: Vec<RawVelocity>,
+    pub loads: Vec<RawLoad>,
+    pub outputs: Vec<RawOutput>,
+    pub plots: Vec<(String, String)>,
+    /// First header card of the deck (where deck-level messages point).
+    pub first_card: Option<Loc>,
+}
+
+pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
+    let mut raw = Raw::default();
+    let mut seen: Vec<(&str, usize)> = Vec::new();
+    for s in sections {
+        if raw.first_card.is_none() {
+            raw.first_card = Some(s.header.whole(""));
+        }
+        let once = matches!(s.keyword.as_str(), "TITLE" | "UNITS" | "CONTROL");
+        if once {
+            if let Some(&(_, l)) = seen.iter().find(|(k, _)| *k == s.keyword) {
+                sink.error(
+                    "E118",
+                    &s.header.whole(super::card::group_name(&s.keyword)),
+                    format!(
+                        "*{} given twice (first on line {l}); this one is ignored",
+                        s.keyword
+                    ),
+                    format!("one *{} group", s.keyword),
+                );
+                continue;
+            }
+            seen.push((s.keyword.as_str(), s.header.line));
+        }
+        match s.keyword.as_str() {
+            "TITLE" => title(s, &mut raw, sink),
+            "UNITS" => units(s, &mut raw, sink),
+            "CONTROL" => control(s, &mut raw, sink),
+            "PRIMARY NODE" => primary(s, &mut raw, sink),
+            "SECONDARY NODE" => secondary(s, &mut raw, sink),
+            "CURVE" => curve(s, &mut raw, sink),
+            "SPRING" => spring(s, &mut raw, sink),
+            "PRESCRIBED MOTION" => motion(s, &mut raw, sink),
+            "INITIAL VELOCITY" => velocity(s, &mut raw, sink),
+            "LOAD" => load(s, &mut raw, sink),
+            "OUTPUT" => output(s, &mut raw, sink),
+            "PLOT" => plot(s, &mut raw, sink),
+            _ => {}
+        }
+    }
+    raw
+}
