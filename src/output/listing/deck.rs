@@ -1,0 +1,359 @@
+//! Section 1 of the listing: the deck as interpreted, with defaults resolved.
+
+use super::super::channels::{Dim, UnitLabels};
+use super::super::num::Sci;
+use super::*;
+use crate::model::{DOF_NAMES, Extrapolation, Model, SpringLaw, TimeFunction};
+use std::fmt::Write as _;
+use std::io::{self, Write};
+
+impl<W: Write> Listing<W> {
+    pub(super) fn write_deck(&mut self, model: &Model, labels: &UnitLabels) -> io::Result<()> {
+        let w = &mut self.out;
+        let l = labels;
+        section(w, 1, "DECK AS INTERPRETED")?;
+        writeln!(w)?;
+        writeln!(w, "  units (labels only: nothing is scaled)")?;
+        item(w, "length", &model.units.length)?;
+        item(w, "mass", &model.units.mass)?;
+        item(w, "time", &model.units.time)?;
+        item(w, "force", &model.units.force)?;
+
+        let s = &model.solution;
+        writeln!(w)?;
+        writeln!(w, "  control and solution (defaults resolved)")?;
+        match s.dt {
+            Some(dt) => item(w, &format!("time step {}", u(l, Dim::Time)), Sci(dt))?,
+            None => item(
+                w,
+                &format!("time step {}", u(l, Dim::Time)),
+                format_args!(
+                    "blank: {} x critical step estimate",
+                    Sci(s.dt_fraction).to_string().trim()
+                ),
+            )?,
+        }
+        item(w, "fraction of critical step", Sci(s.dt_fraction))?;
+        item(w, &format!("end time {}", u(l, Dim::Time)), Sci(s.end_time))?;
+        item(
+            w,
+            &format!("print interval {}", u(l, Dim::Time)),
+            Sci(s.print_interval),
+        )?;
+        item(
+            w,
+            &format!("csv output interval {}", u(l, Dim::Time)),
+            Sci(s.output_interval),
+        )?;
+        item(
+            w,
+            &format!("plot interval {}", u(l, Dim::Time)),
+            Sci(s.plot_interval),
+        )?;
+        item(
+            w,
+            &format!("gravity x y z {}", u(l, Dim::Acceleration)),
+            format_args!(
+                "{}{}{}",
+                Sci(s.gravity.x),
+                Sci(s.gravity.y),
+                Sci(s.gravity.z)
+            ),
+        )?;
+        item(
+            w,
+            &format!("standard gravity g {}", u(l, Dim::Acceleration)),
+            Sci(s.g_unit),
+        )?;
+        item(w, "parallel threshold [elements]", s.parallel_threshold)?;
+
+        writeln!(w)?;
+        writeln!(w, "  primary nodes (rigid bodies): {}", model.bodies.len())?;
+        writeln!(w)?;
+        let cols = [
+            ("mass", Dim::Mass),
+            ("cg x", Dim::Length),
+            ("cg y", Dim::Length),
+            ("cg z", Dim::Length),
+        ];
+        write!(w, "{}", table_header("id", &cols, l))?;
+        for b in &model.bodies {
+            let p = b.position;
+            writeln!(
+                w,
+                "{:>ID_W$}{}{}{}{}",
+                b.id,
+                Sci(b.mass),
+                Sci(p.x),
+                Sci(p.y),
+                Sci(p.z)
+            )?;
+        }
+        writeln!(w)?;
+        writeln!(
+            w,
+            "  inertia about the cg, global axes (products of inertia Ixy = -I[x][y] of the tensor)"
+        )?;
+        let cols = [
+            ("Ixx", Dim::Inertia),
+            ("Iyy", Dim::Inertia),
+            ("Izz", Dim::Inertia),
+            ("Ixy", Dim::Inertia),
+            ("Iyz", Dim::Inertia),
+            ("Ixz", Dim::Inertia),
+        ];
+        write!(w, "{}", table_header("id", &cols, l))?;
+        for b in &model.bodies {
+            let i = &b.inertia;
+            writeln!(
+                w,
+                "{:>ID_W$}{}{}{}{}{}{}",
+                b.id,
+                Sci(i[(0, 0)]),
+                Sci(i[(1, 1)]),
+                Sci(i[(2, 2)]),
+                // 0 - x, not -x: a zero product of inertia prints as +0.
+                Sci(0.0 - i[(0, 1)]),
+                Sci(0.0 - i[(1, 2)]),
+                Sci(0.0 - i[(0, 2)])
+            )?;
+        }
+        writeln!(w)?;
+        writeln!(w, "  fixed degrees of freedom and initial velocities")?;
+        let cols = [
+            ("vx", Dim::Velocity),
+            ("vy", Dim::Velocity),
+            ("vz", Dim::Velocity),
+            ("wx", Dim::AngularVelocity),
+            ("wy", Dim::AngularVelocity),
+            ("wz", Dim::AngularVelocity),
+        ];
+        let hdr = table_header("id", &cols, l);
+        let (h1, h2) = hdr.split_once('\n').unwrap_or((&hdr, ""));
+        writeln!(w, "{:>ID_W$}  {:<18}{}", "id", "fixed", &h1[ID_W..])?;
+        write!(w, "{:>ID_W$}  {:<18}{}", "", "", &h2[ID_W..])?;
+        for b in &model.bodies {
+            let mut fixed = String::new();
+            for (k, name) in DOF_NAMES.iter().enumerate() {
+                let _ = write!(fixed, "{:<3}", if b.fixed[k] { name } else { "-" });
+            }
+            let (v, om) = (b.velocity, b.angular_velocity);
+            writeln!(
+                w,
+                "{:>ID_W$}  {fixed:<18}{}{}{}{}{}{}",
+                b.id,
+                Sci(v.x),
+                Sci(v.y),
+                Sci(v.z),
+                Sci(om.x),
+                Sci(om.y),
+                Sci(om.z)
+            )?;
+        }
+
+        writeln!(w)?;
+        writeln!(w, "  secondary nodes: {}", model.secondary_nodes.len())?;
+        if !model.secondary_nodes.is_empty() {
+            writeln!(w)?;
+            let cols = [("x", Dim::Length), ("y", Dim::Length), ("z", Dim::Length)];
+            let hdr = table_header("id", &cols, l);
+            let (h1, h2) = hdr.split_once('\n').unwrap_or((&hdr, ""));
+            writeln!(w, "{:>ID_W$}{:>ID_W$}{}", "id", "body", &h1[ID_W..])?;
+            write!(w, "{:>ID_W$}{:>ID_W$}{}", "", "", &h2[ID_W..])?;
+            for n in &model.secondary_nodes {
+                let p = n.position;
+                writeln!(
+                    w,
+                    "{:>ID_W$}{:>ID_W$}{}{}{}",
+                    n.id,
+                    model.bodies[n.body].id,
+                    Sci(p.x),
+                    Sci(p.y),
+                    Sci(p.z)
+                )?;
+            }
+        }
+
+        writeln!(w)?;
+        writeln!(w, "  curves: {}", model.curves.len())?;
+        for c in &model.curves {
+            let ex = match c.extrapolation {
+                Extrapolation::Hold => "hold end values",
+                Extrapolation::Linear => "linear (end slopes)",
+            };
+            writeln!(w)?;
+            writeln!(
+                w,
+                "     curve {}   points {}   extrapolation: {ex}",
+                c.id,
+                c.x.len()
+            )?;
+            writeln!(w, "{:>ID_W$}{:>COL_W$}{:>COL_W$}", "point", "x", "y")?;
+            for (k, (x, y)) in c.x.iter().zip(&c.y).enumerate() {
+                writeln!(w, "{:>ID_W$}{}{}", k + 1, Sci(*x), Sci(*y))?;
+            }
+        }
+
+        writeln!(w)?;
+        writeln!(
+            w,
+            "  springs: {}  (tension positive; node ids are user ids)",
+            model.springs.len()
+        )?;
+        if !model.springs.is_empty() {
+            writeln!(w)?;
+            writeln!(
+                w,
+                "{:>ID_W$}{:>8}{:>8}  {:<12}{:<8}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}",
+                "id",
+                "node a",
+                "node b",
+                "action",
+                "law",
+                "k / curve",
+                "scale",
+                "damping",
+                "free length",
+                "slack"
+            )?;
+            writeln!(
+                w,
+                "{:>ID_W$}{:>8}{:>8}  {:<12}{:<8}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}",
+                "",
+                "",
+                "",
+                "",
+                "",
+                u(l, Dim::Stiffness),
+                format!("[{}]", l.force),
+                u(l, Dim::Damping),
+                u(l, Dim::Length),
+                u(l, Dim::Length)
+            )?;
+            for s in &model.springs {
+                write!(
+                    w,
+                    "{:>ID_W$}{:>8}{:>8}  {:<12}",
+                    s.id,
+                    model.node_id(s.nodes[0]),
+                    model.node_id(s.nodes[1]),
+                    action_name(s.action)
+                )?;
+                match s.law {
+                    SpringLaw::Linear { stiffness } => {
+                        write!(w, "{:<8}{}{:>COL_W$}", "linear", Sci(stiffness), "-")?
+                    }
+                    SpringLaw::Tabulated { curve, scale } => write!(
+                        w,
+                        "{:<8}{:>COL_W$}{}",
+                        "curve",
+                        model.curves[curve].id,
+                        Sci(scale)
+                    )?,
+                }
+                writeln!(
+                    w,
+                    "{}{}{}",
+                    Sci(s.damping),
+                    Sci(s.free_length),
+                    Sci(s.slack)
+                )?;
+            }
+        }
+
+        let tf_header = |w: &mut W, first: &str, second: &str| -> io::Result<()> {
+            writeln!(
+                w,
+                "{:>ID_W$}{:>6}  {:<14}{:>8}{:>COL_W$}{:>COL_W$}{:>COL_W$}",
+                first, "dof", second, "curve", "value scale", "time scale", "time start"
+            )
+        };
+        let tf = |w: &mut W, f: &TimeFunction| -> io::Result<()> {
+            writeln!(
+                w,
+                "{:>8}{}{}{}",
+                model.curves[f.curve].id,
+                Sci(f.value_scale),
+                Sci(f.time_scale),
+                Sci(f.time_start)
+            )
+        };
+        writeln!(w)?;
+        writeln!(
+            w,
+            "  prescribed motions: {}  (value = value scale * curve(time start + t / time scale))",
+            model.prescribed.len()
+        )?;
+        if !model.prescribed.is_empty() {
+            writeln!(w)?;
+            tf_header(w, "body", "kind")?;
+            for p in &model.prescribed {
+                write!(
+                    w,
+                    "{:>ID_W$}{:>6}  {:<14}",
+                    model.bodies[p.body].id,
+                    DOF_NAMES[p.dof],
+                    kind_name(p.kind)
+                )?;
+                tf(w, &p.function)?;
+            }
+        }
+        writeln!(w)?;
+        writeln!(
+            w,
+            "  applied loads: {}  (X Y Z: force, RX RY RZ: moment)",
+            model.loads.len()
+        )?;
+        if !model.loads.is_empty() {
+            writeln!(w)?;
+            tf_header(w, "node", "")?;
+            for a in &model.loads {
+                write!(
+                    w,
+                    "{:>ID_W$}{:>6}  {:<14}",
+                    model.node_id(a.node),
+                    DOF_NAMES[a.dof],
+                    ""
+                )?;
+                tf(w, &a.function)?;
+            }
+        }
+
+        writeln!(w)?;
+        writeln!(w, "  time-history (csv) requests")?;
+        let list = |sel: &Option<Vec<usize>>, id: &dyn Fn(usize) -> u32| -> String {
+            match sel {
+                None => "all".to_string(),
+                Some(v) if v.is_empty() => "none".to_string(),
+                Some(v) => v
+                    .iter()
+                    .map(|&i| id(i).to_string())
+                    .collect::<Vec<_>>()
+                    .join(" "),
+            }
+        };
+        item(
+            w,
+            "bodies",
+            list(&model.outputs.bodies, &|i| model.bodies[i].id),
+        )?;
+        item(
+            w,
+            "secondary nodes",
+            list(&model.outputs.secondary_nodes, &|i| {
+                model.secondary_nodes[i].id
+            }),
+        )?;
+        item(
+            w,
+            "springs",
+            list(&model.outputs.springs, &|i| model.springs[i].id),
+        )?;
+        writeln!(w)?;
+        writeln!(w, "  plot requests: {}", model.plots.len())?;
+        for p in &model.plots {
+            writeln!(w, "     {:<24} {}", p.channel, p.title)?;
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,385 @@
+//! The listing `<deck_stem>.lst`: printer output in the manner of the old program.
+//! Sections (see docs/output-format.md): banner; 1 deck as interpreted; 2 model
+//! summary; 3 time histories (at each state with `due.print`); 4 peak values;
+//! 5 energy balance; 6 termination. Sections 4-6 are written by `finish`.
+//!
+//! Peaks are tracked over every state passed to `record` (whatever is due) and the
+//! state passed to `finish`, in memory fixed at `begin`.
+
+mod deck;
+mod tables;
+
+use super::ResultSink;
+use super::channels::{
+    BODY_CHANNELS, BODY_PEAK_CHANNELS, Dim, ENERGY_CHANNELS, NODE_CHANNELS, REACTION_CHANNELS,
+    SPRING_CHANNELS, UnitLabels,
+};
+use super::check_state;
+use super::num::Sci;
+use crate::model::{Model, MotionKind, SpringAction, Vec3};
+use crate::state::{Due, State, Summary, Termination};
+use std::fmt::Write as _;
+use std::fs::File;
+use std::io::{self, BufWriter, Write};
+use std::path::Path;
+
+/// Maximum and minimum of one channel and the time of each.
+/// Before any finite value is seen, `max` is -inf, `min` +inf and both times NaN.
+/// NaN samples are ignored; on ties the first time is kept.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Peak {
+    pub max: f64,
+    pub t_max: f64,
+    pub min: f64,
+    pub t_min: f64,
+}
+
+impl Default for Peak {
+    fn default() -> Self {
+        Peak {
+            max: f64::NEG_INFINITY,
+            t_max: f64::NAN,
+            min: f64::INFINITY,
+            t_min: f64::NAN,
+        }
+    }
+}
+
+impl Peak {
+    pub fn update(&mut self, v: f64, t: f64) {
+        if v > self.max {
+            self.max = v;
+            self.t_max = t;
+        }
+        if v < self.min {
+            self.min = v;
+            self.t_min = t;
+        }
+    }
+
+    /// True once a value other than NaN has been seen.
+    pub fn seen(&self) -> bool {
+        self.max >= self.min
+    }
+}
+
+/// What `begin` keeps of the model, and the fixed-size peak trackers.
+struct Ctx {
+    labels: UnitLabels,
+    body_ids: Vec<u32>,
+    initial: Vec<Vec3>,
+    constrained: Vec<bool>,
+    node_ids: Vec<u32>,
+    spring_ids: Vec<u32>,
+    /// `BODY_PEAK_CHANNELS.len()` per body.
+    body_peaks: Vec<Peak>,
+    /// `REACTION_CHANNELS.len()` per body (used for constrained bodies only).
+    reaction_peaks: Vec<Peak>,
+    /// `SPRING_CHANNELS.len()` per spring.
+    spring_peaks: Vec<Peak>,
+    energy_peaks: [Peak; ENERGY_CHANNELS.len()],
+    /// Table headers built once, so printing a state allocates nothing.
+    hdr_disp: String,
+    hdr_vel: String,
+    hdr_acc: String,
+    hdr_react: String,
+    hdr_node: String,
+    hdr_spring: String,
+    hdr_energy: String,
+    last_printed_step: Option<u64>,
+    states: u64,
+}
+
+/// The listing writer.
+pub struct Listing<W: Write = BufWriter<File>> {
+    out: W,
+    ctx: Option<Ctx>,
+    /// Step changes during the run: count, smallest and largest step, last change time.
+    step_changes: (u64, f64, f64, f64),
+}
+
+impl Listing<BufWriter<File>> {
+    pub fn create(path: &Path) -> io::Result<Self> {
+        let f = File::create(path)
+            .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", path.display())))?;
+        Ok(Listing::new(BufWriter::new(f)))
+    }
+}
+
+const RULE: &str =
+    " ------------------------------------------------------------------------------------------";
+const ID_W: usize = 10;
+const COL_W: usize = 13;
+
+/// Column titles of the listing's state tables where the channel name is too wide
+/// for a 13-character column.
+fn short(name: &str) -> &str {
+    match name {
+        "damping_force" => "damp force",
+        "external_work" => "ext work",
+        "reaction_work" => "reac work",
+        "balance_error" => "bal error",
+        "relative_error" => "rel error",
+        n => n,
+    }
+}
+
+/// Two header lines: names, then `[unit]`, right-aligned in 13-character columns.
+fn table_header(first: &str, cols: &[(&str, Dim)], labels: &UnitLabels) -> String {
+    let mut s = String::new();
+    let _ = write!(s, "{first:>ID_W$}");
+    for (name, _) in cols {
+        let name = short(name);
+        let _ = write!(s, "{name:>COL_W$}");
+    }
+    s.push('\n');
+    let _ = write!(s, "{:>ID_W$}", "");
+    for (_, dim) in cols {
+        let u = format!("[{}]", labels.of(*dim));
+        let _ = write!(s, "{u:>COL_W$}");
+    }
+    s.push('\n');
+    s
+}
+
+fn section(w: &mut impl Write, n: u32, title: &str) -> io::Result<()> {
+    writeln!(w)?;
+    writeln!(w, "{RULE}")?;
+    writeln!(w, "  {n}  {title}")?;
+    writeln!(w, "{RULE}")
+}
+
+fn item(w: &mut impl Write, label: &str, value: impl std::fmt::Display) -> io::Result<()> {
+    let dots = 40usize.saturating_sub(label.len() + 1);
+    writeln!(w, "     {label} {:.<dots$} {value}", "")
+}
+
+fn u(labels: &UnitLabels, d: Dim) -> String {
+    format!("[{}]", labels.of(d))
+}
+
+fn action_name(a: SpringAction) -> &'static str {
+    match a {
+        SpringAction::Both => "both",
+        SpringAction::TensionOnly => "tension",
+        SpringAction::CompressionOnly => "compression",
+    }
+}
+
+fn kind_name(k: MotionKind) -> &'static str {
+    match k {
+        MotionKind::Acceleration => "acceleration",
+        MotionKind::Velocity => "velocity",
+        MotionKind::Displacement => "displacement",
+    }
+}
+
+impl<W: Write> Listing<W> {
+    pub fn new(out: W) -> Self {
+        Listing {
+            out,
+            ctx: None,
+            step_changes: (0, 0.0, 0.0, 0.0),
+        }
+    }
+
+    pub fn into_inner(self) -> W {
+        self.out
+    }
+
+    /// Peak of a channel named as in the CSV files (`B101.dx`, `B101.fx`,
+    /// `S7.force`, `E.kinetic`); None for an unknown name or before `begin`.
+    pub fn peak(&self, channel: &str) -> Option<Peak> {
+        let c = self.ctx.as_ref()?;
+        let (item, q) = channel.split_once('.')?;
+        if item == "E" {
+            let i = ENERGY_CHANNELS.iter().position(|(n, _)| *n == q)?;
+            return Some(c.energy_peaks[i]);
+        }
+        let (kind, id) = item.split_at_checked(1)?;
+        let id: u32 = id.parse().ok()?;
+        match kind {
+            "B" => {
+                let b = c.body_ids.iter().position(|&x| x == id)?;
+                if let Some(k) = BODY_PEAK_CHANNELS
+                    .iter()
+                    .position(|&i| BODY_CHANNELS[i].0 == q)
+                {
+                    return Some(c.body_peaks[b * BODY_PEAK_CHANNELS.len() + k]);
+                }
+                let k = REACTION_CHANNELS.iter().position(|(n, _)| *n == q)?;
+                c.constrained[b].then(|| c.reaction_peaks[b * REACTION_CHANNELS.len() + k])
+            }
+            "S" => {
+                let s = c.spring_ids.iter().position(|&x| x == id)?;
+                let k = SPRING_CHANNELS.iter().position(|(n, _)| *n == q)?;
+                Some(c.spring_peaks[s * SPRING_CHANNELS.len() + k])
+            }
+            _ => None,
+        }
+    }
+}
+
+impl<W: Write> ResultSink for Listing<W> {
+    fn begin(&mut self, model: &Model, summary: &Summary) -> io::Result<()> {
+        let labels = UnitLabels::new(&model.units);
+        {
+            let w = &mut self.out;
+            writeln!(
+                w,
+                " =========================================================================================="
+            )?;
+            writeln!(w)?;
+            writeln!(w, "     H S M     head-spine model")?;
+            writeln!(
+                w,
+                "               rigid bodies joined by springs, explicit central-difference integration"
+            )?;
+            writeln!(
+                w,
+                "               a re-creation of the US Air Force head-spine crash code"
+            )?;
+            writeln!(w, "               hsm {}", env!("CARGO_PKG_VERSION"))?;
+            writeln!(w)?;
+            writeln!(
+                w,
+                " =========================================================================================="
+            )?;
+            writeln!(w)?;
+            writeln!(w, "  deck  : {}", model.source)?;
+            writeln!(w, "  title : {}", model.title)?;
+        }
+        self.write_deck(model, &labels)?;
+        self.write_summary(model, summary, &labels)?;
+        section(&mut self.out, 3, "TIME HISTORIES")?;
+
+        let disp: Vec<_> = [3, 4, 5, 12, 13, 14]
+            .iter()
+            .map(|&i| BODY_CHANNELS[i])
+            .collect();
+        let vel: Vec<_> = [6, 7, 8, 15, 16, 17]
+            .iter()
+            .map(|&i| BODY_CHANNELS[i])
+            .collect();
+        let acc: Vec<_> = [9, 10, 11, 18, 19, 20]
+            .iter()
+            .map(|&i| BODY_CHANNELS[i])
+            .collect();
+        let nb = model.bodies.len();
+        self.ctx = Some(Ctx {
+            hdr_disp: table_header("body", &disp, &labels),
+            hdr_vel: table_header("body", &vel, &labels),
+            hdr_acc: table_header("body", &acc, &labels),
+            hdr_react: table_header("body", &REACTION_CHANNELS, &labels),
+            hdr_node: table_header("node", &NODE_CHANNELS, &labels),
+            hdr_spring: table_header("spring", &SPRING_CHANNELS, &labels),
+            hdr_energy: table_header("", &ENERGY_CHANNELS, &labels),
+            labels,
+            body_ids: model.bodies.iter().map(|b| b.id).collect(),
+            initial: model.bodies.iter().map(|b| b.position).collect(),
+            constrained: (0..nb).map(|b| model.is_constrained(b)).collect(),
+            node_ids: model.secondary_nodes.iter().map(|n| n.id).collect(),
+            spring_ids: model.springs.iter().map(|s| s.id).collect(),
+            body_peaks: vec![Peak::default(); nb * BODY_PEAK_CHANNELS.len()],
+            reaction_peaks: vec![Peak::default(); nb * REACTION_CHANNELS.len()],
+            spring_peaks: vec![Peak::default(); model.springs.len() * SPRING_CHANNELS.len()],
+            energy_peaks: [Peak::default(); ENERGY_CHANNELS.len()],
+            last_printed_step: None,
+            states: 0,
+        });
+        Ok(())
+    }
+
+    fn record(&mut self, state: &State, due: Due) -> io::Result<()> {
+        let c = self.ctx.as_ref().ok_or_else(super::not_begun)?;
+        check_state(
+            state,
+            c.body_ids.len(),
+            c.node_ids.len(),
+            c.spring_ids.len(),
+        )?;
+        self.track(state);
+        if due.print {
+            self.print_state(state, "TIME")?;
+        }
+        Ok(())
+    }
+
+    fn finish(&mut self, state: &State, termination: &Termination) -> io::Result<()> {
+        let Some(c) = self.ctx.as_ref() else {
+            // Never begun: still say how the run ended.
+            write_termination(&mut self.out, None, termination)?;
+            return self.out.flush();
+        };
+        let usable = check_state(
+            state,
+            c.body_ids.len(),
+            c.node_ids.len(),
+            c.spring_ids.len(),
+        )
+        .is_ok();
+        if usable {
+            self.track(state);
+            let printed = self.ctx.as_ref().and_then(|c| c.last_printed_step);
+            if printed != Some(state.step) {
+                self.print_state(state, "FINAL STATE")?;
+            }
+        }
+        self.write_peaks()?;
+        self.write_energy_table(usable.then_some(state))?;
+        let time = self
+            .ctx
+            .as_ref()
+            .map(|c| (state.time, c.labels.time.clone()));
+        write_termination(&mut self.out, time, termination)?;
+        let (n, smallest, largest, last) = self.step_changes;
+        if n > 0 {
+            let unit = self
+                .ctx
+                .as_ref()
+                .map(|c| c.labels.time.clone())
+                .unwrap_or_default();
+            writeln!(
+                self.out,
+                "  the time step followed the critical estimate {n} time{}: between{} and{} [{unit}], last at t ={}",
+                if n == 1 { "" } else { "s" },
+                Sci(smallest),
+                Sci(largest),
+                Sci(last)
+            )?;
+        }
+        self.out.flush()
+    }
+
+    fn time_step(&mut self, t: f64, dt: f64) -> io::Result<()> {
+        let (n, lo, hi, _) = self.step_changes;
+        self.step_changes = if n == 0 {
+            (1, dt, dt, t)
+        } else {
+            (n + 1, lo.min(dt), hi.max(dt), t)
+        };
+        Ok(())
+    }
+}
+
+fn write_termination(
+    w: &mut impl Write,
+    time: Option<(f64, String)>,
+    termination: &Termination,
+) -> io::Result<()> {
+    section(w, 6, "TERMINATION")?;
+    writeln!(w)?;
+    if let Some((t, unit)) = time {
+        writeln!(w, "  last state at t ={} [{unit}]", Sci(t))?;
+    }
+    match termination {
+        Termination::Normal => writeln!(w, "  NORMAL TERMINATION: end time reached")?,
+        Termination::Failed(m) => {
+            writeln!(w, "  ERROR TERMINATION")?;
+            for line in m.lines() {
+                writeln!(w, "  {line}")?;
+            }
+        }
+    }
+    writeln!(w)
+}
