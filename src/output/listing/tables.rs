@@ -40,9 +40,9 @@ impl<W: Write> Listing<W> {
         writeln!(w)?;
         writeln!(w, "  critical time step {}", u(l, Dim::Time))?;
         if ts.system.is_finite() {
-            item(w, "system estimate (2 / omega max)", Sci(ts.system))?;
+            item(w, "system estimate, whole model at t = 0", Sci(ts.system))?;
         } else {
-            item(w, "system estimate (2 / omega max)", "none (no element)")?;
+            item(w, "system estimate, whole model at t = 0", "none (no element)")?;
         }
         match ts.limiting_spring {
             Some(s) => item(
