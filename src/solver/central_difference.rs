@@ -13,7 +13,7 @@ use super::dof::{Constrained, DofMode, dof_modes};
 use super::ftz::FlushToZero;
 use super::kernels::{cross, mul, mul_transpose};
 use super::points::PointSet;
-use super::rotation::{free_rotations, rotate_world, rotation_matrix};
+use super::rotation::{RotationArrays, free_rotations, rotate_world, rotation_matrix};
 use crate::elements::spring::{SpringGroup, SpringOut};
 use crate::model::{Mat3, Model, Vec3};
 use crate::state::{BodyState, Energies, NodeState, State};
@@ -60,6 +60,8 @@ pub struct CentralDifference<'m> {
     rot_free: Vec<bool>,
     /// Bodies whose three rotations are free (they rotate by the splitting).
     free_rotating: Vec<u32>,
+    /// The free-rotating bodies' state as arrays, for `free_rotations`.
+    rotation_arrays: RotationArrays,
     pub points: PointSet,
     pub springs: SpringGroup,
     pub spring_out: Vec<SpringOut>,
@@ -120,7 +122,7 @@ impl<'m> CentralDifference<'m> {
             .iter()
             .map(|m| m[3..].iter().all(DofMode::is_free))
             .collect();
-        let free_rotating = (0..nb as u32).filter(|&b| rot_free[b as usize]).collect();
+        let free_rotating: Vec<u32> = (0..nb as u32).filter(|&b| rot_free[b as usize]).collect();
 
         // Springs of each point, in spring order: the parallel gather sums in the same
         // order as the serial scatter, so both give the same bits.
@@ -148,6 +150,8 @@ impl<'m> CentralDifference<'m> {
             .collect();
         let zeros = vec![Vec3::zeros(); nb];
         let mass: Vec<f64> = model.bodies.iter().map(|b| b.mass).collect();
+        let inv_inertia: Vec<Vec3> = inertia.iter().map(|i| i.map(inverse_or_zero)).collect();
+        let rotation_arrays = RotationArrays::new(&free_rotating, &inv_inertia);
         let mut s = CentralDifference {
             model,
             dt,
@@ -156,10 +160,7 @@ impl<'m> CentralDifference<'m> {
             step_base: 0,
             inv_mass: mass.iter().map(|&m| inverse_or_zero(m)).collect(),
             mass,
-            inv_inertia: inertia
-                .iter()
-                .map(|i: &Vec3| i.map(inverse_or_zero))
-                .collect(),
+            inv_inertia,
             inertia,
             q0: q0.clone(),
             x0: model.bodies.iter().map(|b| b.position).collect(),
@@ -183,6 +184,7 @@ impl<'m> CentralDifference<'m> {
             trans_free,
             rot_free,
             free_rotating,
+            rotation_arrays,
             spring_out: vec![SpringOut::default(); springs.len()],
             points,
             springs,
@@ -328,8 +330,8 @@ impl<'m> CentralDifference<'m> {
             &self.free_rotating,
             &mut self.q,
             &mut self.l_body,
-            &self.inv_inertia,
             dt,
+            &mut self.rotation_arrays,
         );
         for &b in &self.free_rotating {
             let b = b as usize;

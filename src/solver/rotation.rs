@@ -23,36 +23,6 @@ fn cayley_half_angle(phi: f64) -> (f64, f64) {
     ((1.0 - t * t) * d, 2.0 * t * d)
 }
 
-/// One exact-axis sub-rotation about principal axis `K` over time `h`. (The axis is
-/// a const parameter so every index is known at compile time and the components stay
-/// in registers.)
-#[inline(always)]
-fn rotate_about_principal_axis<const K: usize>(
-    q: &mut Quaternion<f64>,
-    l: &mut Vec3,
-    inv_inertia: &Vec3,
-    h: f64,
-) {
-    let k = K;
-    let phi = h * l[k] * inv_inertia[k];
-    let (c, s) = cayley_half_angle(phi);
-    // The momentum, in body axes, turns by -psi about axis k.
-    let (cp, sp) = (c * c - s * s, 2.0 * c * s);
-    let (i, j) = ((k + 1) % 3, (k + 2) % 3);
-    let (li, lj) = (l[i], l[j]);
-    l[i] = cp * li + sp * lj;
-    l[j] = -sp * li + cp * lj;
-    // The body turns by +psi about its own axis k: q <- q (c, s e_k), written out
-    // for a factor with one vector component (8 products instead of 16).
-    let (w, v) = (q.w, Vec3::new(q.i, q.j, q.k));
-    let mut nv = c * v;
-    nv[k] += s * w;
-    // v x (s e_k): components i and j only.
-    nv[i] += s * v[j];
-    nv[j] -= s * v[i];
-    *q = Quaternion::new(c * w - s * v[k], nv[0], nv[1], nv[2]);
-}
-
 /// Free rotation over `dt` of a body with principal inverse inertias `inv_inertia`,
 /// momentum `l` in principal axes and orientation `q` (principal axes to world).
 /// Renormalises `q` (round-off only: every factor is a unit quaternion).
@@ -61,46 +31,118 @@ pub fn free_rotation(q: &mut Quaternion<f64>, l: &mut Vec3, inv_inertia: &Vec3, 
         &[0],
         std::slice::from_mut(q),
         std::slice::from_mut(l),
-        std::slice::from_ref(inv_inertia),
         dt,
+        &mut RotationArrays::new(&[0], std::slice::from_ref(inv_inertia)),
     );
 }
 
-/// `free_rotation` of many bodies at once (`bodies` indexes the slices). Each
-/// sub-rotation is a pass over all bodies: the passes have no dependency from one
-/// body to the next, so the divisions of different bodies overlap in the pipeline
-/// instead of waiting on each other.
+/// The free-rotating bodies' orientations (w, i, j, k), momenta and inverse inertias
+/// as one array per component, so each pass of `free_rotations` is a branch-free loop
+/// over slices that the compiler vectorises (two bodies per instruction, the
+/// divisions included). Allocated once, reused every step.
+#[derive(Debug, Clone, Default)]
+pub struct RotationArrays {
+    q: [Vec<f64>; 4],
+    l: [Vec<f64>; 3],
+    inv: [Vec<f64>; 3],
+}
+
+impl RotationArrays {
+    /// Arrays for `bodies` (indices into `inv_inertia`), allocated here so that the
+    /// time loop does not allocate; the inverse inertias are constant and copied once.
+    pub fn new(bodies: &[u32], inv_inertia: &[Vec3]) -> Self {
+        let v = || vec![0.0; bodies.len()];
+        let inv = |k: usize| bodies.iter().map(|&b| inv_inertia[b as usize][k]).collect();
+        RotationArrays {
+            q: [v(), v(), v(), v()],
+            l: [v(), v(), v()],
+            inv: [inv(0), inv(1), inv(2)],
+        }
+    }
+}
+
+/// `free_rotation` of many bodies at once (`bodies` indexes the slices; `arrays` was
+/// made by `RotationArrays::new` for the same bodies and inverse inertias), with the
+/// same arithmetic operation for operation. Each sub-rotation is a pass over all
+/// bodies: the passes have no dependency from one body to the next, so they vectorise
+/// and the divisions of different bodies overlap instead of waiting on each other.
 pub fn free_rotations(
     bodies: &[u32],
     q: &mut [Quaternion<f64>],
     l: &mut [Vec3],
-    inv_inertia: &[Vec3],
     dt: f64,
+    arrays: &mut RotationArrays,
 ) {
+    let [qw, qx, qy, qz] = &mut arrays.q;
+    let [l0, l1, l2] = &mut arrays.l;
+    let n = bodies.len();
+    let (qw, qx, qy, qz) = (&mut qw[..n], &mut qx[..n], &mut qy[..n], &mut qz[..n]);
+    let (l0, l1, l2) = (&mut l0[..n], &mut l1[..n], &mut l2[..n]);
+    for (j, &b) in bodies.iter().enumerate() {
+        let (qb, lb) = (&q[b as usize], &l[b as usize]);
+        (qw[j], qx[j], qy[j], qz[j]) = (qb.w, qb.i, qb.j, qb.k);
+        (l0[j], l1[j], l2[j]) = (lb.x, lb.y, lb.z);
+    }
     // The symmetric splitting R1(h/2) R2(h/2) R3(h) R2(h/2) R1(h/2).
     let h = 0.5 * dt;
-    pass::<0>(bodies, q, l, inv_inertia, h);
-    pass::<1>(bodies, q, l, inv_inertia, h);
-    pass::<2>(bodies, q, l, inv_inertia, dt);
-    pass::<1>(bodies, q, l, inv_inertia, h);
-    pass::<0>(bodies, q, l, inv_inertia, h);
-    for &b in bodies {
+    pass::<0>(arrays, h);
+    pass::<1>(arrays, h);
+    pass::<2>(arrays, dt);
+    pass::<1>(arrays, h);
+    pass::<0>(arrays, h);
+    // Renormalise: q / |q| with nalgebra's norm, sqrt((i^2 + k^2) + (j^2 + w^2)).
+    let [qw, qx, qy, qz] = &mut arrays.q;
+    for (((w, x), y), z) in qw
+        .iter_mut()
+        .zip(qx.iter_mut())
+        .zip(qy.iter_mut())
+        .zip(qz.iter_mut())
+    {
+        let inv = 1.0 / ((*x * *x + *z * *z) + (*y * *y + *w * *w)).sqrt();
+        *w *= inv;
+        *x *= inv;
+        *y *= inv;
+        *z *= inv;
+    }
+    let [l0, l1, l2] = &arrays.l;
+    let (l0, l1, l2) = (&l0[..n], &l1[..n], &l2[..n]);
+    let (qw, qx, qy, qz) = (&qw[..n], &qx[..n], &qy[..n], &qz[..n]);
+    for (j, &b) in bodies.iter().enumerate() {
         let b = b as usize;
-        let inv = 1.0 / q[b].norm();
-        q[b] *= inv;
+        q[b] = Quaternion::new(qw[j], qx[j], qy[j], qz[j]);
+        l[b] = Vec3::new(l0[j], l1[j], l2[j]);
     }
 }
 
-fn pass<const K: usize>(
-    bodies: &[u32],
-    q: &mut [Quaternion<f64>],
-    l: &mut [Vec3],
-    inv_inertia: &[Vec3],
-    h: f64,
-) {
-    for &b in bodies {
-        let b = b as usize;
-        rotate_about_principal_axis::<K>(&mut q[b], &mut l[b], &inv_inertia[b], h);
+/// One sub-rotation about principal axis `K` over time `h` for every body: the exact
+/// flow of the kinetic energy term of axis K, by the Cayley angle (see the module
+/// documentation). The momentum, in body axes, turns by -psi about axis k; the body
+/// turns by +psi about its own axis k, q <- q (c, s e_k), written out for a factor
+/// with one vector component (8 products instead of 16).
+fn pass<const K: usize>(a: &mut RotationArrays, h: f64) {
+    let [qw, qx, qy, qz] = &mut a.q;
+    let [l0, l1, l2] = &mut a.l;
+    // (k, i, j) = (K, K + 1, K + 2) mod 3, for the momenta and the quaternion's vector.
+    let ((lk, li, lj), (vk, vi, vj), ik) = match K {
+        0 => ((l0, l1, l2), (qx, qy, qz), &a.inv[0]),
+        1 => ((l1, l2, l0), (qy, qz, qx), &a.inv[1]),
+        _ => ((l2, l0, l1), (qz, qx, qy), &a.inv[2]),
+    };
+    let n = qw.len();
+    let (lk, li, lj, ik) = (&lk[..n], &mut li[..n], &mut lj[..n], &ik[..n]);
+    let (w, vk, vi, vj) = (&mut qw[..n], &mut vk[..n], &mut vi[..n], &mut vj[..n]);
+    for b in 0..n {
+        let phi = h * lk[b] * ik[b];
+        let (c, s) = cayley_half_angle(phi);
+        let (cp, sp) = (c * c - s * s, 2.0 * c * s);
+        let (l_i, l_j) = (li[b], lj[b]);
+        li[b] = cp * l_i + sp * l_j;
+        lj[b] = -sp * l_i + cp * l_j;
+        let (qw0, qk, qi, qj) = (w[b], vk[b], vi[b], vj[b]);
+        w[b] = c * qw0 - s * qk;
+        vk[b] = c * qk + s * qw0;
+        vi[b] = c * qi + s * qj;
+        vj[b] = c * qj - s * qi;
     }
 }
 
@@ -180,7 +222,13 @@ mod tests {
             Vec3::new(1.0, 1.0, 1.5),
         ];
         let (mut q1, mut l1) = (q.clone(), l.clone());
-        free_rotations(&[0, 2], &mut q, &mut l, &inv, 0.01);
+        free_rotations(
+            &[0, 2],
+            &mut q,
+            &mut l,
+            0.01,
+            &mut RotationArrays::new(&[0, 2], &inv),
+        );
         for b in [0, 2] {
             free_rotation(&mut q1[b], &mut l1[b], &inv[b], 0.01);
             assert_eq!(q[b], q1[b]);
