@@ -27,7 +27,7 @@ fn dri_of(deck: &str) -> (f64, f64) {
     let mut worst_balance: f64 = 0.0;
     for _ in 0..steps {
         s.step();
-        let o = &s.spring_out[0];
+        let o = &s.spring_out(0);
         max_compression = max_compression.max(model.springs[0].free_length - o.length);
         if s.step.is_multiple_of(100) {
             let e = s.energies();

@@ -176,7 +176,7 @@ fn compression_only_spring_contact_time_and_rebound() {
     let mut most_tension: f64 = 0.0;
     for _ in 0..20_000 {
         s.step();
-        let f = s.spring_out[0].force;
+        let f = s.spring_out(0).force;
         most_tension = most_tension.max(f);
         if f < 0.0 && t_in.is_none() {
             t_in = Some(s.time());
@@ -222,7 +222,7 @@ fn tension_only_with_slack_and_tabulated_law_equal_linear_law() {
         let mut history = vec![];
         for _ in 0..5000 {
             s.step();
-            if s.spring_out[0].force > 0.0 && first_force_at.is_none() {
+            if s.spring_out(0).force > 0.0 && first_force_at.is_none() {
                 first_force_at = Some(s.time());
             }
             history.push(s.x[b].z);

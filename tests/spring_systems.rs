@@ -83,7 +83,7 @@ fn two_body_chain_frequency() {
     let mut samples = vec![];
     for _ in 0..20_000 {
         s.step();
-        samples.push((s.time(), s.spring_out[0].length - 1.0));
+        samples.push((s.time(), s.spring_out(0).length - 1.0));
     }
     let omega = 2.0 * std::f64::consts::PI / mean_period(&samples);
     let exact = two_mass_frequency(k, m1, m2);
@@ -194,7 +194,7 @@ fn rigid_motion_of_an_assembly_gives_zero_spring_force() {
             &Vec3::new(1.0, 2.0, -3.0),
             &(5.0 * axis.normalize()),
         );
-        for (i, o) in s.spring_out.iter().enumerate() {
+        for (i, o) in s.spring_outs().enumerate() {
             // k L0 is 3.6e3 N: forces must vanish to round-off of it.
             assert!(
                 o.force.abs() < 1e-8,

@@ -22,7 +22,7 @@ fn largest_deformation(deck: &str, factor: f64, duration: f64) -> f64 {
     let mut largest: f64 = 0.0;
     for _ in 0..(duration / dt) as usize {
         s.step();
-        for (o, sp) in s.spring_out.iter().zip(&model.springs) {
+        for (o, sp) in s.spring_outs().zip(&model.springs) {
             let e = (o.length - sp.free_length).abs();
             largest = largest.max(if e.is_finite() { e } else { f64::INFINITY });
         }

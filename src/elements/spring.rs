@@ -30,6 +30,86 @@ pub struct SpringOut {
     pub force_vector: Vec3,
 }
 
+/// Springs per block of `SpringOuts` (and per parallel task of the spring loop).
+pub const BLOCK: usize = 512;
+/// Fields of a block: length, rate, force, damping force, force vector x, y, z.
+const FIELDS: usize = 7;
+/// Springs per sub-block of the linear loop: its gathered inputs stay in L1.
+const SUB: usize = 64;
+
+/// Results of the last force evaluation as a structure of arrays in blocks of BLOCK
+/// springs: block c holds its springs' lengths, then rates, forces, damping forces and
+/// the three force-vector components, BLOCK values each. The loop over a block then
+/// runs over contiguous slices and vectorises, and a parallel task owns one block.
+#[derive(Debug, Clone)]
+pub struct SpringOuts {
+    blocks: Vec<Block>,
+    len: usize,
+}
+
+/// One block of `SpringOuts` (fixed sizes, so indices within a block need no checks).
+pub type Block = [[f64; BLOCK]; FIELDS];
+
+impl SpringOuts {
+    pub fn new(len: usize) -> Self {
+        SpringOuts {
+            blocks: vec![[[0.0; BLOCK]; FIELDS]; len.div_ceil(BLOCK)],
+            len,
+        }
+    }
+
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// Force vector of spring i on its first point.
+    #[inline(always)]
+    pub fn force_vector(&self, i: usize) -> [f64; 3] {
+        let (b, k) = (&self.blocks[i / BLOCK], i % BLOCK);
+        [b[4][k], b[5][k], b[6][k]]
+    }
+
+    /// Spring i's record.
+    pub fn get(&self, i: usize) -> SpringOut {
+        let (b, k) = (&self.blocks[i / BLOCK], i % BLOCK);
+        SpringOut {
+            length: b[0][k],
+            rate: b[1][k],
+            force: b[2][k],
+            damping_force: b[3][k],
+            force_vector: Vec3::new(b[4][k], b[5][k], b[6][k]),
+        }
+    }
+
+    pub fn iter(&self) -> impl Iterator<Item = SpringOut> + '_ {
+        (0..self.len).map(|i| self.get(i))
+    }
+
+    /// The blocks, for the loops (block c holds springs c BLOCK .. (c + 1) BLOCK).
+    pub fn blocks_mut(&mut self) -> &mut [Block] {
+        &mut self.blocks
+    }
+}
+
+fn put(blk: &mut Block, k: usize, o: &SpringOut) {
+    let v = [
+        o.length,
+        o.rate,
+        o.force,
+        o.damping_force,
+        o.force_vector.x,
+        o.force_vector.y,
+        o.force_vector.z,
+    ];
+    for (f, x) in v.into_iter().enumerate() {
+        blk[f][k] = x;
+    }
+}
+
 /// One spring as the loop reads it: everything in one record, so a spring costs one
 /// stream of memory, not six.
 #[derive(Debug, Clone, Copy)]
@@ -47,6 +127,10 @@ pub struct SpringParams {
 #[derive(Debug, Clone)]
 pub struct SpringGroup {
     pub params: Vec<SpringParams>,
+    /// The linear loop's inputs as arrays: stiffness (0 unless linear), damping, free length.
+    stiffness: Vec<f64>,
+    damping: Vec<f64>,
+    free_length: Vec<f64>,
     /// Every spring linear and two-way: the loop can skip the law and action dispatch.
     pub all_linear_two_way: bool,
 }
@@ -69,40 +153,131 @@ impl SpringGroup {
             p.action == SpringAction::Both && matches!(p.law, Law::Linear(_))
         });
         SpringGroup {
+            stiffness: params
+                .iter()
+                .map(|p| match p.law {
+                    Law::Linear(k) => k,
+                    Law::Tabulated { .. } => 0.0,
+                })
+                .collect(),
+            damping: params.iter().map(|p| p.damping).collect(),
+            free_length: params.iter().map(|p| p.free_length).collect(),
             params,
             all_linear_two_way,
         }
     }
 
-    /// `evaluate_into` for a linear two-way spring (the same arithmetic, no dispatch);
-    /// only valid when `all_linear_two_way`.
-    #[inline(always)]
-    pub fn evaluate_linear_into(
+    /// Evaluates block `c` of springs (see `SpringOuts`) into `blk` and returns the
+    /// damping power of the block. The serial and the parallel loop both call this, so
+    /// they give the same bits.
+    pub fn evaluate_block(
         &self,
-        i: usize,
+        c: usize,
         pos: &[Vec3],
         vel: &[Vec3],
-        o: &mut SpringOut,
-    ) -> [usize; 2] {
-        let p = &self.params[i];
-        let k = match p.law {
-            Law::Linear(k) => k,
-            Law::Tabulated { .. } => 0.0,
-        };
-        let Some((length, u, rate)) = kinematics(p, pos, vel) else {
-            *o = SpringOut::default();
-            return ends(p);
-        };
-        let fd = p.damping * rate;
-        let force = k * (length - p.free_length) + fd;
-        *o = SpringOut {
-            length,
-            rate,
-            force,
-            damping_force: fd,
-            force_vector: u * force,
-        };
-        ends(p)
+        curves: &[Curve],
+        blk: &mut Block,
+    ) -> f64 {
+        let first = c * BLOCK;
+        let n = BLOCK.min(self.len() - first);
+        if self.all_linear_two_way {
+            let mut d = [[0.0; SUB]; 6];
+            for s0 in (0..n).step_by(SUB) {
+                let m = (n - s0).min(SUB);
+                self.linear_sub_block(first + s0..first + s0 + m, pos, vel, &mut d, blk, s0);
+            }
+        } else {
+            for k in 0..n {
+                let mut o = SpringOut::default();
+                self.evaluate_into(first + k, pos, vel, curves, &mut o);
+                put(blk, k, &o);
+            }
+        }
+        // The damping power in four interleaved partial sums (a fixed order; one
+        // sequential sum would be a chain of dependent additions).
+        let (rate, fd) = (&blk[1][..n], &blk[3][..n]);
+        let mut acc = [0.0; 4];
+        let (r4, f4) = (rate.chunks_exact(4), fd.chunks_exact(4));
+        let (rr, fr) = (r4.remainder(), f4.remainder());
+        for (r, f) in r4.zip(f4) {
+            for j in 0..4 {
+                acc[j] += f[j] * r[j];
+            }
+        }
+        let mut rest = 0.0;
+        for (r, f) in rr.iter().zip(fr) {
+            rest += f * r;
+        }
+        (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
+    }
+
+    /// `evaluate_into` for the linear two-way `springs`, written at `k0..` of
+    /// the block: the same arithmetic as `kinematics` and the linear law, in two passes,
+    /// a gather of the end differences, then a branch-free loop over arrays (the zero
+    /// length case by selects) that vectorises.
+    #[inline(always)]
+    fn linear_sub_block(
+        &self,
+        springs: std::ops::Range<usize>,
+        pos: &[Vec3],
+        vel: &[Vec3],
+        d: &mut [[f64; SUB]; 6],
+        blk: &mut Block,
+        k0: usize,
+    ) {
+        let (first, m) = (springs.start, springs.len());
+        // Equal lengths and a sub-block of at most SUB springs let the compiler drop
+        // all but one bounds check per point.
+        assert!(m <= SUB);
+        let vel = &vel[..pos.len()];
+        let params = &self.params[first..first + m];
+        for (j, p) in params.iter().enumerate() {
+            let [a, b] = ends(p);
+            let (dp, dv) = (pos[b] - pos[a], vel[b] - vel[a]);
+            d[0][j] = dp.x;
+            d[1][j] = dp.y;
+            d[2][j] = dp.z;
+            d[3][j] = dv.x;
+            d[4][j] = dv.y;
+            d[5][j] = dv.z;
+        }
+        let [dx, dy, dz, vx, vy, vz] = &*d;
+        let (dx, dy, dz) = (&dx[..m], &dy[..m], &dz[..m]);
+        let (vx, vy, vz) = (&vx[..m], &vy[..m], &vz[..m]);
+        let k = &self.stiffness[first..first + m];
+        let c = &self.damping[first..first + m];
+        let l0 = &self.free_length[first..first + m];
+        let [length, rate, force, damping, fx, fy, fz] = blk;
+        let r = k0..k0 + m;
+        let (length, rate, force) = (
+            &mut length[r.clone()],
+            &mut rate[r.clone()],
+            &mut force[r.clone()],
+        );
+        let (damping, fx, fy, fz) = (
+            &mut damping[r.clone()],
+            &mut fx[r.clone()],
+            &mut fy[r.clone()],
+            &mut fz[r],
+        );
+        for j in 0..m {
+            let len = (dx[j] * dx[j] + dy[j] * dy[j] + dz[j] * dz[j]).sqrt();
+            let inv = 1.0 / len;
+            let (ux, uy, uz) = (dx[j] * inv, dy[j] * inv, dz[j] * inv);
+            let rt = ux * vx[j] + uy * vy[j] + uz * vz[j];
+            let fd = c[j] * rt;
+            let f = k[j] * (len - l0[j]) + fd;
+            // At zero length the direction is undefined and no force acts.
+            let live = len != 0.0;
+            let pick = |x: f64| if live { x } else { 0.0 };
+            length[j] = len;
+            rate[j] = pick(rt);
+            force[j] = pick(f);
+            damping[j] = pick(fd);
+            fx[j] = pick(ux * f);
+            fy[j] = pick(uy * f);
+            fz[j] = pick(uz * f);
+        }
     }
 
     pub fn len(&self) -> usize {

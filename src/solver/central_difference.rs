@@ -14,14 +14,15 @@ use super::ftz::FlushToZero;
 use super::kernels::{cross, mul, mul_transpose};
 use super::points::PointSet;
 use super::rotation::{RotationArrays, free_rotations, rotate_world, rotation_matrix};
-use crate::elements::spring::{SpringGroup, SpringOut};
+use crate::elements::spring::{BLOCK, SpringGroup, SpringOut, SpringOuts};
 use crate::model::{Mat3, Model, Vec3};
 use crate::state::{BodyState, Energies, NodeState, State};
 use nalgebra::{Matrix3, Quaternion, SymmetricEigen, UnitQuaternion};
 use rayon::prelude::*;
 
-/// Items per task of the parallel loops (large enough that a task outweighs its scheduling).
-const CHUNK: usize = 512;
+/// Items per task of the parallel loops (large enough that a task outweighs its
+/// scheduling); for springs one block of `SpringOuts`.
+const CHUNK: usize = BLOCK;
 
 pub struct CentralDifference<'m> {
     model: &'m Model,
@@ -45,6 +46,9 @@ pub struct CentralDifference<'m> {
     pub rot: Vec<Mat3>,
     /// Angular momentum in principal axes (bodies with free rotations).
     l_body: Vec<Vec3>,
+    /// The moment of the last evaluation in principal axes (bodies with free
+    /// rotations): the next step's first half kick uses it, with the same rotation.
+    m_body: Vec<Vec3>,
     pub omega: Vec<Vec3>,
     omega_pred: Vec<Vec3>,
     /// Angular acceleration (bodies with constrained rotations; computed on demand otherwise).
@@ -58,14 +62,18 @@ pub struct CentralDifference<'m> {
     modes: Vec<[DofMode; 6]>,
     trans_free: Vec<bool>,
     rot_free: Vec<bool>,
+    /// Bodies with all six degrees of freedom free (the common case of `evaluate`).
+    free_body: Vec<bool>,
+    /// Power of the external loads and of the reactions on each body (scratch of `evaluate`).
+    body_power: Vec<(f64, f64)>,
     /// Bodies whose three rotations are free (they rotate by the splitting).
     free_rotating: Vec<u32>,
     /// The free-rotating bodies' state as arrays, for `free_rotations`.
     rotation_arrays: RotationArrays,
     pub points: PointSet,
     pub springs: SpringGroup,
-    pub spring_out: Vec<SpringOut>,
-    /// Springs at each point (CSR, spring index and sign), for the parallel gather.
+    spring_out: SpringOuts,
+    /// Springs at each point (CSR, spring index and sign), for the gather.
     incidence_first: Vec<usize>,
     incidence: Vec<(u32, f64)>,
     loads: Vec<(usize, usize, crate::model::TimeFunction)>,
@@ -80,6 +88,43 @@ pub struct CentralDifference<'m> {
     damping_power: f64,
     energy0: f64,
     planar: Vec<[f64; 3]>,
+}
+
+/// The spring forces on point p, summed from zero in incidence order.
+#[inline(always)]
+fn gather(p: usize, first: &[usize], inc: &[(u32, f64)], out: &SpringOuts) -> Vec3 {
+    // Component by component (nalgebra's scalar times vector compiles to shuffles).
+    let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
+    for &(i, sign) in &inc[first[p]..first[p + 1]] {
+        let [fx, fy, fz] = out.force_vector(i as usize);
+        x += sign * fx;
+        y += sign * fy;
+        z += sign * fz;
+    }
+    Vec3::new(x, y, z)
+}
+
+/// Force and moment on each body: its external ones plus, point by point in order,
+/// the point's force `point_force(p)` and its moment about the centre.
+#[inline(always)]
+fn body_sums(
+    pts: &PointSet,
+    (ext_force, ext_moment): (&[Vec3], &[Vec3]),
+    (force, moment): (&mut [Vec3], &mut [Vec3]),
+    point_force: impl Fn(usize) -> Vec3,
+) {
+    for (b, (fb, mb)) in force.iter_mut().zip(moment.iter_mut()).enumerate() {
+        let mut f = ext_force[b];
+        let mut m = ext_moment[b];
+        let r = pts.of_body(b);
+        for (p, arm) in r.clone().zip(&pts.arm[r]) {
+            let fp = point_force(p);
+            f += fp;
+            m += cross(arm, &fp);
+        }
+        *fb = f;
+        *mb = m;
+    }
 }
 
 /// Principal moments and axes (a proper rotation) of a symmetric inertia tensor.
@@ -114,7 +159,7 @@ impl<'m> CentralDifference<'m> {
         let points = PointSet::new(model, &to_body);
         let springs = SpringGroup::new(model, |n| points.index(n));
         let modes = dof_modes(model);
-        let trans_free = modes
+        let trans_free: Vec<bool> = modes
             .iter()
             .map(|m| m[..3].iter().all(DofMode::is_free))
             .collect();
@@ -171,6 +216,7 @@ impl<'m> CentralDifference<'m> {
             q: q0,
             rot,
             l_body: zeros.clone(),
+            m_body: zeros.clone(),
             omega: model.bodies.iter().map(|b| b.angular_velocity).collect(),
             omega_pred: zeros.clone(),
             alpha: zeros.clone(),
@@ -181,11 +227,13 @@ impl<'m> CentralDifference<'m> {
             reaction_force: zeros.clone(),
             reaction_moment: zeros,
             modes,
+            free_body: (0..nb).map(|b| trans_free[b] && rot_free[b]).collect(),
+            body_power: vec![(0.0, 0.0); nb],
             trans_free,
             rot_free,
-            free_rotating,
             rotation_arrays,
-            spring_out: vec![SpringOut::default(); springs.len()],
+            free_rotating,
+            spring_out: SpringOuts::new(springs.len()),
             points,
             springs,
             incidence_first,
@@ -217,6 +265,8 @@ impl<'m> CentralDifference<'m> {
             self.rot[b] = rotation_matrix(&self.q[b]);
             self.v_pred[b] = v + w.cross(&self.x[b]);
             self.omega_pred[b] = *w;
+            // What `evaluate` leaves for the next step's first half kick.
+            self.m_body[b] = mul_transpose(&self.rot[b], &self.moment[b]);
         }
         self.point_kinematics();
         self.element_forces();
@@ -287,57 +337,86 @@ impl<'m> CentralDifference<'m> {
         // The same formula as `time`, so every part of the program agrees on the time.
         let t1 = self.t_base + (self.step + 1 - self.step_base) as f64 * self.dt;
         let (dt, h) = (self.dt, 0.5 * self.dt);
-        for b in 0..self.x.len() {
-            if self.trans_free[b] {
-                self.v[b] += h * self.a[b];
-                self.x[b] += dt * self.v[b];
-                self.v_pred[b] = self.v[b] + h * self.a[b];
+        // The state as slices of one length, bound once: the loop then needs no
+        // bounds checks (through `self`, each would reload its vector's length).
+        let nb = self.x.len();
+        let (x, v, a, v_pred) = (
+            &mut self.x[..nb],
+            &mut self.v[..nb],
+            &self.a[..nb],
+            &mut self.v_pred[..nb],
+        );
+        let (omega, omega_pred, alpha) = (
+            &mut self.omega[..nb],
+            &mut self.omega_pred[..nb],
+            &self.alpha[..nb],
+        );
+        let (q, rot, l_body, m_body) = (
+            &mut self.q[..nb],
+            &mut self.rot[..nb],
+            &mut self.l_body[..nb],
+            &self.m_body[..nb],
+        );
+        let (trans_free, rot_free, x0) =
+            (&self.trans_free[..nb], &self.rot_free[..nb], &self.x0[..nb]);
+        let (modes, curves) = (&self.modes[..nb], &self.model.curves);
+        let constrained = |b: usize, d: usize| Constrained {
+            mode: modes[b][d],
+            curves,
+            dt,
+        };
+        for b in 0..nb {
+            if trans_free[b] {
+                v[b] += h * a[b];
+                x[b] += dt * v[b];
+                v_pred[b] = v[b] + h * a[b];
             } else {
                 for d in 0..3 {
-                    let c = self.constrained(b, d);
-                    let vh = c.half_step_velocity(t, self.v[b][d], self.a[b][d]);
-                    self.v[b][d] = vh;
-                    self.x[b][d] = match c.displacement(t1) {
-                        Some(u) => self.x0[b][d] + u,
-                        None => self.x[b][d] + dt * vh,
+                    let c = constrained(b, d);
+                    let vh = c.half_step_velocity(t, v[b][d], a[b][d]);
+                    v[b][d] = vh;
+                    x[b][d] = match c.displacement(t1) {
+                        Some(u) => x0[b][d] + u,
+                        None => x[b][d] + dt * vh,
                     };
-                    self.v_pred[b][d] = if c.mode.is_free() {
-                        vh + h * self.a[b][d]
+                    v_pred[b][d] = if c.mode.is_free() {
+                        vh + h * a[b][d]
                     } else {
                         c.velocity_acceleration(t1, vh).0
                     };
                 }
             }
-            if self.rot_free[b] {
-                let m_body = mul_transpose(&self.rot[b], &self.moment[b]);
-                self.l_body[b] += h * m_body;
+            if rot_free[b] {
+                // The body-axes moment of the last evaluation (same rotation, same moment).
+                l_body[b] += h * m_body[b];
             } else {
                 for d in 0..3 {
-                    let c = self.constrained(b, d + 3);
-                    let wh = c.half_step_velocity(t, self.omega[b][d], self.alpha[b][d]);
-                    self.omega[b][d] = wh;
-                    self.omega_pred[b][d] = if c.mode.is_free() {
-                        wh + h * self.alpha[b][d]
+                    let c = constrained(b, d + 3);
+                    let wh = c.half_step_velocity(t, omega[b][d], alpha[b][d]);
+                    omega[b][d] = wh;
+                    omega_pred[b][d] = if c.mode.is_free() {
+                        wh + h * alpha[b][d]
                     } else {
                         c.velocity_acceleration(t1, wh).0
                     };
                 }
-                rotate_world(&mut self.q[b], &(dt * self.omega[b]));
-                self.rot[b] = rotation_matrix(&self.q[b]);
+                rotate_world(&mut q[b], &(dt * omega[b]));
+                rot[b] = rotation_matrix(&q[b]);
             }
         }
         free_rotations(
             &self.free_rotating,
-            &mut self.q,
-            &mut self.l_body,
+            q,
+            l_body,
             dt,
             &mut self.rotation_arrays,
         );
+        let (moment, inv_inertia) = (&self.moment[..nb], &self.inv_inertia[..nb]);
         for &b in &self.free_rotating {
             let b = b as usize;
-            self.rot[b] = rotation_matrix(&self.q[b]);
-            let l_pred = self.l_body[b] + h * mul_transpose(&self.rot[b], &self.moment[b]);
-            self.omega_pred[b] = mul(&self.rot[b], &self.inv_inertia[b].component_mul(&l_pred));
+            rot[b] = rotation_matrix(&q[b]);
+            let l_pred = l_body[b] + h * mul_transpose(&rot[b], &moment[b]);
+            omega_pred[b] = mul(&rot[b], &inv_inertia[b].component_mul(&l_pred));
         }
         self.step += 1;
         self.evaluate(t1, false);
@@ -350,28 +429,56 @@ impl<'m> CentralDifference<'m> {
         self.element_forces();
         self.body_forces(t);
         let h = 0.5 * self.dt;
-        let mut p_ext = 0.0;
-        let mut p_reac = 0.0;
-        for b in 0..self.x.len() {
-            if self.trans_free[b] && self.rot_free[b] {
-                // A free body, the common case: written out in one place.
-                let a = self.inv_mass[b] * self.force[b];
-                self.a[b] = a;
-                let rot = &self.rot[b];
-                if !first {
-                    self.v[b] += h * a;
-                    self.l_body[b] += h * mul_transpose(rot, &self.moment[b]);
-                }
-                self.omega[b] = mul(rot, &self.inv_inertia[b].component_mul(&self.l_body[b]));
+        // Free bodies, the common case, first, over slices bound once (no bounds
+        // checks); the others after. Each body's power goes to `body_power`, summed
+        // below in body order, so the sums are those of one loop over all bodies.
+        let nb = self.x.len();
+        let (force, moment, a, v) = (
+            &self.force[..nb],
+            &self.moment[..nb],
+            &mut self.a[..nb],
+            &mut self.v[..nb],
+        );
+        let (rot, l_body, m_body, omega) = (
+            &self.rot[..nb],
+            &mut self.l_body[..nb],
+            &mut self.m_body[..nb],
+            &mut self.omega[..nb],
+        );
+        let (inv_mass, inv_inertia) = (&self.inv_mass[..nb], &self.inv_inertia[..nb]);
+        let (ext_force, ext_moment) = (&self.ext_force[..nb], &self.ext_moment[..nb]);
+        let (free, body_power) = (&self.free_body[..nb], &mut self.body_power[..nb]);
+        for b in 0..nb {
+            if !free[b] {
+                continue;
+            }
+            let ab = inv_mass[b] * force[b];
+            a[b] = ab;
+            let mb = mul_transpose(&rot[b], &moment[b]);
+            m_body[b] = mb;
+            if !first {
+                v[b] += h * ab;
+                l_body[b] += h * mb;
+            }
+            omega[b] = mul(&rot[b], &inv_inertia[b].component_mul(&l_body[b]));
+            body_power[b].0 = ext_force[b].dot(&v[b]) + ext_moment[b].dot(&omega[b]);
+        }
+        if first {
+            for b in (0..nb).filter(|&b| self.free_body[b]) {
                 self.reaction_force[b] = Vec3::zeros();
                 self.reaction_moment[b] = Vec3::zeros();
-                p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
+            }
+        }
+        for b in 0..nb {
+            if self.free_body[b] {
                 continue;
             }
             self.translational_acceleration(b, t, first);
             if self.rot_free[b] {
+                let mb = mul_transpose(&self.rot[b], &self.moment[b]);
+                self.m_body[b] = mb;
                 if !first {
-                    self.l_body[b] += h * mul_transpose(&self.rot[b], &self.moment[b]);
+                    self.l_body[b] += h * mb;
                 }
                 self.omega[b] = mul(
                     &self.rot[b],
@@ -381,9 +488,19 @@ impl<'m> CentralDifference<'m> {
             } else {
                 self.constrained_rotation(b, t, first);
             }
-            p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
-            p_reac += self.reaction_force[b].dot(&self.v[b])
-                + self.reaction_moment[b].dot(&self.omega[b]);
+            self.body_power[b] = (
+                self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]),
+                self.reaction_force[b].dot(&self.v[b])
+                    + self.reaction_moment[b].dot(&self.omega[b]),
+            );
+        }
+        let mut p_ext = 0.0;
+        let mut p_reac = 0.0;
+        for (&(pe, pr), &free) in self.body_power.iter().zip(&self.free_body) {
+            p_ext += pe;
+            if !free {
+                p_reac += pr;
+            }
         }
         let p_damp = self.damping_power;
         if !first {
@@ -454,26 +571,28 @@ impl<'m> CentralDifference<'m> {
         let curves = &self.model.curves;
         let springs = &self.springs;
         let pts = &mut self.points;
+        let (pos, vel) = (&pts.pos, &pts.vel);
+        let blocks = self.spring_out.blocks_mut();
+        // Every spring writes its slot, block by block; each point then gathers its
+        // forces from its incidence list: no point is read-modified-written by
+        // consecutive springs, and the serial and parallel paths do the same arithmetic.
         if self.parallel {
-            let (pos, vel) = (&pts.pos, &pts.vel);
-            self.spring_out
-                .par_chunks_mut(CHUNK)
-                .enumerate()
-                .for_each(|(c, out)| {
-                    let _ftz = FlushToZero::new();
-                    for (k, o) in out.iter_mut().enumerate() {
-                        springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
-                    }
-                });
-            // The damping power task by task, in the order of the serial loop.
-            self.damping_power = self
-                .spring_out
-                .chunks(CHUNK)
-                .map(|out| {
-                    out.iter()
-                        .fold(0.0, |acc, o| acc + o.damping_force * o.rate)
-                })
-                .fold(0.0, |acc, part| acc + part);
+            let mut parts = [0.0; 64];
+            let mut power = 0.0;
+            // Block powers in groups (no allocation), then summed in block order.
+            for (g, group) in blocks.chunks_mut(64).enumerate() {
+                let parts = &mut parts[..group.len()];
+                group
+                    .par_iter_mut()
+                    .zip(parts.par_iter_mut())
+                    .enumerate()
+                    .for_each(|(c, (blk, part))| {
+                        let _ftz = FlushToZero::new();
+                        *part = springs.evaluate_block(g * 64 + c, pos, vel, curves, blk);
+                    });
+                power = parts.iter().fold(power, |acc, part| acc + part);
+            }
+            self.damping_power = power;
             let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
             pts.force
                 .par_chunks_mut(CHUNK)
@@ -481,43 +600,15 @@ impl<'m> CentralDifference<'m> {
                 .for_each(|(c, forces)| {
                     let _ftz = FlushToZero::new();
                     for (k, f) in forces.iter_mut().enumerate() {
-                        let p = c * CHUNK + k;
-                        let mut acc = Vec3::zeros();
-                        for &(i, sign) in &inc[first[p]..first[p + 1]] {
-                            acc += sign * out[i as usize].force_vector;
-                        }
-                        *f = acc;
+                        *f = gather(c * CHUNK + k, first, inc, out);
                     }
                 });
         } else {
-            // Evaluate every spring into its slot, then gather each point's forces from
-            // its incidence list: no point is read-modified-written by consecutive
-            // springs (legs that share a point would chain through the store buffer),
-            // and the arithmetic is the parallel path's, term for term.
-            let (pos, vel) = (&pts.pos, &pts.vel);
+            // The gather is left to `body_forces`, which sums each point's forces
+            // where it needs them (the same arithmetic, without storing `pts.force`).
             let mut power = 0.0;
-            for (c, out) in self.spring_out.chunks_mut(CHUNK).enumerate() {
-                let mut part = 0.0;
-                if springs.all_linear_two_way {
-                    for (k, o) in out.iter_mut().enumerate() {
-                        springs.evaluate_linear_into(c * CHUNK + k, pos, vel, o);
-                        part += o.damping_force * o.rate;
-                    }
-                } else {
-                    for (k, o) in out.iter_mut().enumerate() {
-                        springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
-                        part += o.damping_force * o.rate;
-                    }
-                }
-                power += part;
-            }
-            let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
-            for (p, f) in pts.force.iter_mut().enumerate() {
-                let mut acc = Vec3::zeros();
-                for &(i, sign) in &inc[first[p]..first[p + 1]] {
-                    acc += sign * out[i as usize].force_vector;
-                }
-                *f = acc;
+            for (c, blk) in blocks.iter_mut().enumerate() {
+                power += springs.evaluate_block(c, pos, vel, curves, blk);
             }
             self.damping_power = power;
         }
@@ -545,16 +636,14 @@ impl<'m> CentralDifference<'m> {
             }
         }
         let pts = &self.points;
-        for b in 0..self.x.len() {
-            let mut f = self.ext_force[b];
-            let mut m = self.ext_moment[b];
-            let r = pts.of_body(b);
-            for (fp, arm) in pts.force[r.clone()].iter().zip(&pts.arm[r]) {
-                f += fp;
-                m += cross(arm, fp);
-            }
-            self.force[b] = f;
-            self.moment[b] = m;
+        let ext = (&self.ext_force[..], &self.ext_moment[..]);
+        let out = (&mut self.force[..], &mut self.moment[..]);
+        if self.parallel {
+            // `element_forces` gathered the point forces in parallel.
+            body_sums(pts, ext, out, |p| pts.force[p]);
+        } else {
+            let (first, inc, so) = (&self.incidence_first, &self.incidence, &self.spring_out);
+            body_sums(pts, ext, out, |p| gather(p, first, inc, so));
         }
     }
 
@@ -674,7 +763,7 @@ impl<'m> CentralDifference<'m> {
     pub fn internal_energy(&self) -> f64 {
         let curves = &self.model.curves;
         (0..self.springs.len())
-            .map(|i| self.springs.energy(i, &self.spring_out[i], curves))
+            .map(|i| self.springs.energy(i, &self.spring_out.get(i), curves))
             .sum()
     }
 
@@ -751,7 +840,7 @@ impl<'m> CentralDifference<'m> {
         }
         let curves = &self.model.curves;
         for (i, s) in state.springs.iter_mut().enumerate() {
-            *s = self.springs.state(i, &self.spring_out[i], curves);
+            *s = self.springs.state(i, &self.spring_out.get(i), curves);
         }
         state.energies = self.energies();
     }
@@ -768,6 +857,16 @@ impl<'m> CentralDifference<'m> {
         }
     }
 
+    /// Result of spring i's last evaluation.
+    pub fn spring_out(&self, i: usize) -> SpringOut {
+        self.spring_out.get(i)
+    }
+
+    /// Results of every spring's last evaluation, in spring order.
+    pub fn spring_outs(&self) -> impl Iterator<Item = SpringOut> + '_ {
+        self.spring_out.iter()
+    }
+
     /// First body whose state is not finite, if any.
     pub fn first_non_finite_body(&self) -> Option<usize> {
         (0..self.x.len()).find(|&b| {
@@ -781,7 +880,7 @@ impl<'m> CentralDifference<'m> {
     pub fn most_strained_spring(&self) -> Option<usize> {
         (0..self.springs.len()).max_by(|&i, &j| {
             let s = |k: usize| {
-                let e = (self.spring_out[k].length - self.springs.params[k].free_length).abs()
+                let e = (self.spring_out.get(k).length - self.springs.params[k].free_length).abs()
                     / self.springs.params[k].free_length.max(f64::MIN_POSITIVE);
                 if e.is_nan() { f64::INFINITY } else { e }
             };
