@@ -113,17 +113,21 @@ fn body_sums(
     (force, moment): (&mut [Vec3], &mut [Vec3]),
     point_force: impl Fn(usize) -> Vec3,
 ) {
-    for (b, (fb, mb)) in force.iter_mut().zip(moment.iter_mut()).enumerate() {
+    // Slices of one length (no bounds checks on the body arrays).
+    let nb = force.len();
+    let (ext_force, ext_moment, moment) = (&ext_force[..nb], &ext_moment[..nb], &mut moment[..nb]);
+    let first = &pts.first[..nb + 1];
+    for b in 0..nb {
         let mut f = ext_force[b];
         let mut m = ext_moment[b];
-        let r = pts.of_body(b);
-        for (p, arm) in r.clone().zip(&pts.arm[r]) {
-            let fp = point_force(p);
+        let start = first[b];
+        for (k, arm) in pts.arm[start..first[b + 1]].iter().enumerate() {
+            let fp = point_force(start + k);
             f += fp;
             m += cross(arm, &fp);
         }
-        *fb = f;
-        *mb = m;
+        force[b] = f;
+        moment[b] = m;
     }
 }
 
@@ -517,24 +521,26 @@ impl<'m> CentralDifference<'m> {
         let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
         let pts = &mut self.points;
         let offset = &pts.offset;
-        // Body by body over its contiguous points: each body's state is read once.
+        // Body by body over its contiguous points: each body's state is read once. A
+        // body's first point is its centre (offset zero): it moves with the body,
+        // without arithmetic (x + R 0 = x, up to the sign of a zero).
         let body = |b: usize,
                     range: std::ops::Range<usize>,
                     pos: &mut [Vec3],
                     vel: &mut [Vec3],
                     arm: &mut [Vec3]| {
             let (xb, rb, vb, wb) = (x[b], rot[b], v[b], w[b]);
-            let r = range.clone();
-            for (((p, pv), pa), o) in pos[r.clone()]
-                .iter_mut()
-                .zip(&mut vel[r.clone()])
-                .zip(&mut arm[r.clone()])
-                .zip(&offset[range])
-            {
-                let r = mul(&rb, o);
-                *pa = r;
-                *p = xb + r;
-                *pv = vb + cross(&wb, &r);
+            // Slices of one length, so the loop below runs without bounds checks.
+            let n = range.len();
+            let (pos, vel) = (&mut pos[range.clone()], &mut vel[range.clone()]);
+            let (arm, off) = (&mut arm[range.clone()], &offset[range]);
+            let (pos, vel, arm, off) = (&mut pos[..n], &mut vel[..n], &mut arm[..n], &off[..n]);
+            (pos[0], vel[0], arm[0]) = (xb, vb, Vec3::zeros());
+            for k in 1..n {
+                let r = mul(&rb, &off[k]);
+                arm[k] = r;
+                pos[k] = xb + r;
+                vel[k] = vb + cross(&wb, &r);
             }
         };
         if self.parallel {
@@ -554,6 +560,10 @@ impl<'m> CentralDifference<'m> {
                     {
                         let i = c * CHUNK + k;
                         let b = pts.body[i] as usize;
+                        if i == pts.first[b] {
+                            (*p, *pv, *pa) = (x[b], v[b], Vec3::zeros());
+                            continue;
+                        }
                         let r = mul(&rot[b], &offset[i]);
                         *pa = r;
                         *p = x[b] + r;
