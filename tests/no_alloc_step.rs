@@ -8,10 +8,19 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+std::thread_local! {
+    /// This thread's allocations (const-initialised: counting allocates nothing).
+    static MINE: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+fn mine() -> usize {
+    MINE.with(|c| c.get())
+}
 
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
         ALLOCATIONS.fetch_add(1, Ordering::SeqCst);
+        let _ = MINE.try_with(|c| c.set(c.get() + 1));
         unsafe { System.alloc(layout) }
     }
     unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
@@ -28,13 +37,15 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
     let mut s = CentralDifference::new(&model, 1e-5);
     let mut state = s.new_state();
     s.step();
-    let before = ALLOCATIONS.load(Ordering::SeqCst);
+    // This thread's allocations only: the test harness's main thread allocates at
+    // times of its own, which a global count would race against.
+    let before = mine();
     for _ in 0..2000 {
         s.step();
     }
     s.fill_state(&mut state);
     let _ = s.energies();
-    let serial = ALLOCATIONS.load(Ordering::SeqCst) - before;
+    let serial = mine() - before;
     assert_eq!(serial, 0, "serial steps allocated {serial} times");
 
     // The parallel element loops, once the pool runs. (One test function: the counter
@@ -46,6 +57,9 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
         .num_threads(2)
         .build()
         .unwrap();
+    // Every worker runs a job, so each has started and made its own bookkeeping
+    // (which it allocates on start, at a time the warm-up alone does not bound).
+    pool.broadcast(|_| ());
     pool.install(|| {
         // Warm-up: the pool allocates its bookkeeping lazily on first use of each path.
         for _ in 0..500 {
