@@ -211,6 +211,22 @@ impl SpringGroup {
         (acc[0] + acc[1]) + (acc[2] + acc[3]) + rest
     }
 
+    /// Adds the force vectors of block `c` to the point forces, +f on a spring's first
+    /// end and -f on its second, in spring order: per point the same terms in the same
+    /// order as the gather over its incidence list (x + (-1 f) = x - f exactly), with
+    /// a quarter of its instructions.
+    pub fn scatter_block(&self, c: usize, blk: &Block, force: &mut [Vec3]) {
+        let first = c * BLOCK;
+        let n = BLOCK.min(self.len() - first);
+        let [_, _, _, _, fx, fy, fz] = blk;
+        for (k, p) in self.params[first..first + n].iter().enumerate() {
+            let [a, b] = ends(p);
+            let f = Vec3::new(fx[k], fy[k], fz[k]);
+            force[a] += f;
+            force[b] -= f;
+        }
+    }
+
     /// `evaluate_into` for the linear two-way `springs`, written at `k0..` of
     /// the block: the same arithmetic as `kinematics` and the linear law, in two passes,
     /// a gather of the end differences, then a branch-free loop over arrays (the zero

@@ -614,11 +614,13 @@ impl<'m> CentralDifference<'m> {
                     }
                 });
         } else {
-            // The gather is left to `body_forces`, which sums each point's forces
-            // where it needs them (the same arithmetic, without storing `pts.force`).
+            // On one thread a scatter, block by block while the block is in cache,
+            // adds the same terms in the same order as the gather, for less work.
             let mut power = 0.0;
+            pts.force.fill(Vec3::zeros());
             for (c, blk) in blocks.iter_mut().enumerate() {
                 power += springs.evaluate_block(c, pos, vel, curves, blk);
+                springs.scatter_block(c, blk, &mut pts.force);
             }
             self.damping_power = power;
         }
@@ -648,13 +650,7 @@ impl<'m> CentralDifference<'m> {
         let pts = &self.points;
         let ext = (&self.ext_force[..], &self.ext_moment[..]);
         let out = (&mut self.force[..], &mut self.moment[..]);
-        if self.parallel {
-            // `element_forces` gathered the point forces in parallel.
-            body_sums(pts, ext, out, |p| pts.force[p]);
-        } else {
-            let (first, inc, so) = (&self.incidence_first, &self.incidence, &self.spring_out);
-            body_sums(pts, ext, out, |p| gather(p, first, inc, so));
-        }
+        body_sums(pts, ext, out, |p| pts.force[p]);
     }
 
     fn translational_acceleration(&mut self, b: usize, t: f64, first: bool) {
