@@ -13,15 +13,16 @@ use super::dof::{Constrained, DofMode, dof_modes};
 use super::ftz::FlushToZero;
 use super::kernels::{cross, mul, mul_transpose};
 use super::points::PointSet;
-use super::rotation::{free_rotations, rotate_world, rotation_matrix};
-use crate::elements::spring::{SpringGroup, SpringOut};
+use super::rotation::{RotationArrays, free_rotations, rotate_world, rotation_matrix};
+use crate::elements::spring::{BLOCK, SpringGroup, SpringOut, SpringOuts};
 use crate::model::{Mat3, Model, Vec3};
 use crate::state::{BodyState, Energies, NodeState, State};
 use nalgebra::{Matrix3, Quaternion, SymmetricEigen, UnitQuaternion};
 use rayon::prelude::*;
 
-/// Items per task of the parallel loops (large enough that a task outweighs its scheduling).
-const CHUNK: usize = 512;
+/// Items per task of the parallel loops (large enough that a task outweighs its
+/// scheduling); for springs one block of `SpringOuts`.
+const CHUNK: usize = BLOCK;
 
 pub struct CentralDifference<'m> {
     model: &'m Model,
@@ -45,6 +46,9 @@ pub struct CentralDifference<'m> {
     pub rot: Vec<Mat3>,
     /// Angular momentum in principal axes (bodies with free rotations).
     l_body: Vec<Vec3>,
+    /// The moment of the last evaluation in principal axes (bodies with free
+    /// rotations): the next step's first half kick uses it, with the same rotation.
+    m_body: Vec<Vec3>,
     pub omega: Vec<Vec3>,
     omega_pred: Vec<Vec3>,
     /// Angular acceleration (bodies with constrained rotations; computed on demand otherwise).
@@ -58,12 +62,18 @@ pub struct CentralDifference<'m> {
     modes: Vec<[DofMode; 6]>,
     trans_free: Vec<bool>,
     rot_free: Vec<bool>,
+    /// Bodies with all six degrees of freedom free (the common case of `evaluate`).
+    free_body: Vec<bool>,
+    /// Power of the external loads and of the reactions on each body (scratch of `evaluate`).
+    body_power: Vec<(f64, f64)>,
     /// Bodies whose three rotations are free (they rotate by the splitting).
     free_rotating: Vec<u32>,
+    /// The free-rotating bodies' state as arrays, for `free_rotations`.
+    rotation_arrays: RotationArrays,
     pub points: PointSet,
     pub springs: SpringGroup,
-    pub spring_out: Vec<SpringOut>,
-    /// Springs at each point (CSR, spring index and sign), for the parallel gather.
+    spring_out: SpringOuts,
+    /// Springs at each point (CSR, spring index and sign), for the gather.
     incidence_first: Vec<usize>,
     incidence: Vec<(u32, f64)>,
     loads: Vec<(usize, usize, crate::model::TimeFunction)>,
@@ -78,6 +88,47 @@ pub struct CentralDifference<'m> {
     damping_power: f64,
     energy0: f64,
     planar: Vec<[f64; 3]>,
+}
+
+/// The spring forces on point p, summed from zero in incidence order.
+#[inline(always)]
+fn gather(p: usize, first: &[usize], inc: &[(u32, f64)], out: &SpringOuts) -> Vec3 {
+    // Component by component (nalgebra's scalar times vector compiles to shuffles).
+    let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
+    for &(i, sign) in &inc[first[p]..first[p + 1]] {
+        let [fx, fy, fz] = out.force_vector(i as usize);
+        x += sign * fx;
+        y += sign * fy;
+        z += sign * fz;
+    }
+    Vec3::new(x, y, z)
+}
+
+/// Force and moment on each body: its external ones plus, point by point in order,
+/// the point's force `point_force(p)` and its moment about the centre.
+#[inline(always)]
+fn body_sums(
+    pts: &PointSet,
+    (ext_force, ext_moment): (&[Vec3], &[Vec3]),
+    (force, moment): (&mut [Vec3], &mut [Vec3]),
+    point_force: impl Fn(usize) -> Vec3,
+) {
+    // Slices of one length (no bounds checks on the body arrays).
+    let nb = force.len();
+    let (ext_force, ext_moment, moment) = (&ext_force[..nb], &ext_moment[..nb], &mut moment[..nb]);
+    let first = &pts.first[..nb + 1];
+    for b in 0..nb {
+        let mut f = ext_force[b];
+        let mut m = ext_moment[b];
+        let start = first[b];
+        for (k, arm) in pts.arm[start..first[b + 1]].iter().enumerate() {
+            let fp = point_force(start + k);
+            f += fp;
+            m += cross(arm, &fp);
+        }
+        force[b] = f;
+        moment[b] = m;
+    }
 }
 
 /// Principal moments and axes (a proper rotation) of a symmetric inertia tensor.
@@ -112,7 +163,7 @@ impl<'m> CentralDifference<'m> {
         let points = PointSet::new(model, &to_body);
         let springs = SpringGroup::new(model, |n| points.index(n));
         let modes = dof_modes(model);
-        let trans_free = modes
+        let trans_free: Vec<bool> = modes
             .iter()
             .map(|m| m[..3].iter().all(DofMode::is_free))
             .collect();
@@ -120,7 +171,7 @@ impl<'m> CentralDifference<'m> {
             .iter()
             .map(|m| m[3..].iter().all(DofMode::is_free))
             .collect();
-        let free_rotating = (0..nb as u32).filter(|&b| rot_free[b as usize]).collect();
+        let free_rotating: Vec<u32> = (0..nb as u32).filter(|&b| rot_free[b as usize]).collect();
 
         // Springs of each point, in spring order: the parallel gather sums in the same
         // order as the serial scatter, so both give the same bits.
@@ -148,6 +199,8 @@ impl<'m> CentralDifference<'m> {
             .collect();
         let zeros = vec![Vec3::zeros(); nb];
         let mass: Vec<f64> = model.bodies.iter().map(|b| b.mass).collect();
+        let inv_inertia: Vec<Vec3> = inertia.iter().map(|i| i.map(inverse_or_zero)).collect();
+        let rotation_arrays = RotationArrays::new(&free_rotating, &inv_inertia);
         let mut s = CentralDifference {
             model,
             dt,
@@ -156,10 +209,7 @@ impl<'m> CentralDifference<'m> {
             step_base: 0,
             inv_mass: mass.iter().map(|&m| inverse_or_zero(m)).collect(),
             mass,
-            inv_inertia: inertia
-                .iter()
-                .map(|i: &Vec3| i.map(inverse_or_zero))
-                .collect(),
+            inv_inertia,
             inertia,
             q0: q0.clone(),
             x0: model.bodies.iter().map(|b| b.position).collect(),
@@ -170,6 +220,7 @@ impl<'m> CentralDifference<'m> {
             q: q0,
             rot,
             l_body: zeros.clone(),
+            m_body: zeros.clone(),
             omega: model.bodies.iter().map(|b| b.angular_velocity).collect(),
             omega_pred: zeros.clone(),
             alpha: zeros.clone(),
@@ -180,10 +231,13 @@ impl<'m> CentralDifference<'m> {
             reaction_force: zeros.clone(),
             reaction_moment: zeros,
             modes,
+            free_body: (0..nb).map(|b| trans_free[b] && rot_free[b]).collect(),
+            body_power: vec![(0.0, 0.0); nb],
             trans_free,
             rot_free,
+            rotation_arrays,
             free_rotating,
-            spring_out: vec![SpringOut::default(); springs.len()],
+            spring_out: SpringOuts::new(springs.len()),
             points,
             springs,
             incidence_first,
@@ -215,6 +269,8 @@ impl<'m> CentralDifference<'m> {
             self.rot[b] = rotation_matrix(&self.q[b]);
             self.v_pred[b] = v + w.cross(&self.x[b]);
             self.omega_pred[b] = *w;
+            // What `evaluate` leaves for the next step's first half kick.
+            self.m_body[b] = mul_transpose(&self.rot[b], &self.moment[b]);
         }
         self.point_kinematics();
         self.element_forces();
@@ -285,57 +341,86 @@ impl<'m> CentralDifference<'m> {
         // The same formula as `time`, so every part of the program agrees on the time.
         let t1 = self.t_base + (self.step + 1 - self.step_base) as f64 * self.dt;
         let (dt, h) = (self.dt, 0.5 * self.dt);
-        for b in 0..self.x.len() {
-            if self.trans_free[b] {
-                self.v[b] += h * self.a[b];
-                self.x[b] += dt * self.v[b];
-                self.v_pred[b] = self.v[b] + h * self.a[b];
+        // The state as slices of one length, bound once: the loop then needs no
+        // bounds checks (through `self`, each would reload its vector's length).
+        let nb = self.x.len();
+        let (x, v, a, v_pred) = (
+            &mut self.x[..nb],
+            &mut self.v[..nb],
+            &self.a[..nb],
+            &mut self.v_pred[..nb],
+        );
+        let (omega, omega_pred, alpha) = (
+            &mut self.omega[..nb],
+            &mut self.omega_pred[..nb],
+            &self.alpha[..nb],
+        );
+        let (q, rot, l_body, m_body) = (
+            &mut self.q[..nb],
+            &mut self.rot[..nb],
+            &mut self.l_body[..nb],
+            &self.m_body[..nb],
+        );
+        let (trans_free, rot_free, x0) =
+            (&self.trans_free[..nb], &self.rot_free[..nb], &self.x0[..nb]);
+        let (modes, curves) = (&self.modes[..nb], &self.model.curves);
+        let constrained = |b: usize, d: usize| Constrained {
+            mode: modes[b][d],
+            curves,
+            dt,
+        };
+        for b in 0..nb {
+            if trans_free[b] {
+                v[b] += h * a[b];
+                x[b] += dt * v[b];
+                v_pred[b] = v[b] + h * a[b];
             } else {
                 for d in 0..3 {
-                    let c = self.constrained(b, d);
-                    let vh = c.half_step_velocity(t, self.v[b][d], self.a[b][d]);
-                    self.v[b][d] = vh;
-                    self.x[b][d] = match c.displacement(t1) {
-                        Some(u) => self.x0[b][d] + u,
-                        None => self.x[b][d] + dt * vh,
+                    let c = constrained(b, d);
+                    let vh = c.half_step_velocity(t, v[b][d], a[b][d]);
+                    v[b][d] = vh;
+                    x[b][d] = match c.displacement(t1) {
+                        Some(u) => x0[b][d] + u,
+                        None => x[b][d] + dt * vh,
                     };
-                    self.v_pred[b][d] = if c.mode.is_free() {
-                        vh + h * self.a[b][d]
+                    v_pred[b][d] = if c.mode.is_free() {
+                        vh + h * a[b][d]
                     } else {
                         c.velocity_acceleration(t1, vh).0
                     };
                 }
             }
-            if self.rot_free[b] {
-                let m_body = mul_transpose(&self.rot[b], &self.moment[b]);
-                self.l_body[b] += h * m_body;
+            if rot_free[b] {
+                // The body-axes moment of the last evaluation (same rotation, same moment).
+                l_body[b] += h * m_body[b];
             } else {
                 for d in 0..3 {
-                    let c = self.constrained(b, d + 3);
-                    let wh = c.half_step_velocity(t, self.omega[b][d], self.alpha[b][d]);
-                    self.omega[b][d] = wh;
-                    self.omega_pred[b][d] = if c.mode.is_free() {
-                        wh + h * self.alpha[b][d]
+                    let c = constrained(b, d + 3);
+                    let wh = c.half_step_velocity(t, omega[b][d], alpha[b][d]);
+                    omega[b][d] = wh;
+                    omega_pred[b][d] = if c.mode.is_free() {
+                        wh + h * alpha[b][d]
                     } else {
                         c.velocity_acceleration(t1, wh).0
                     };
                 }
-                rotate_world(&mut self.q[b], &(dt * self.omega[b]));
-                self.rot[b] = rotation_matrix(&self.q[b]);
+                rotate_world(&mut q[b], &(dt * omega[b]));
+                rot[b] = rotation_matrix(&q[b]);
             }
         }
         free_rotations(
             &self.free_rotating,
-            &mut self.q,
-            &mut self.l_body,
-            &self.inv_inertia,
+            q,
+            l_body,
             dt,
+            &mut self.rotation_arrays,
         );
+        let (moment, inv_inertia) = (&self.moment[..nb], &self.inv_inertia[..nb]);
         for &b in &self.free_rotating {
             let b = b as usize;
-            self.rot[b] = rotation_matrix(&self.q[b]);
-            let l_pred = self.l_body[b] + h * mul_transpose(&self.rot[b], &self.moment[b]);
-            self.omega_pred[b] = mul(&self.rot[b], &self.inv_inertia[b].component_mul(&l_pred));
+            rot[b] = rotation_matrix(&q[b]);
+            let l_pred = l_body[b] + h * mul_transpose(&rot[b], &moment[b]);
+            omega_pred[b] = mul(&rot[b], &inv_inertia[b].component_mul(&l_pred));
         }
         self.step += 1;
         self.evaluate(t1, false);
@@ -348,28 +433,56 @@ impl<'m> CentralDifference<'m> {
         self.element_forces();
         self.body_forces(t);
         let h = 0.5 * self.dt;
-        let mut p_ext = 0.0;
-        let mut p_reac = 0.0;
-        for b in 0..self.x.len() {
-            if self.trans_free[b] && self.rot_free[b] {
-                // A free body, the common case: written out in one place.
-                let a = self.inv_mass[b] * self.force[b];
-                self.a[b] = a;
-                let rot = &self.rot[b];
-                if !first {
-                    self.v[b] += h * a;
-                    self.l_body[b] += h * mul_transpose(rot, &self.moment[b]);
-                }
-                self.omega[b] = mul(rot, &self.inv_inertia[b].component_mul(&self.l_body[b]));
+        // Free bodies, the common case, first, over slices bound once (no bounds
+        // checks); the others after. Each body's power goes to `body_power`, summed
+        // below in body order, so the sums are those of one loop over all bodies.
+        let nb = self.x.len();
+        let (force, moment, a, v) = (
+            &self.force[..nb],
+            &self.moment[..nb],
+            &mut self.a[..nb],
+            &mut self.v[..nb],
+        );
+        let (rot, l_body, m_body, omega) = (
+            &self.rot[..nb],
+            &mut self.l_body[..nb],
+            &mut self.m_body[..nb],
+            &mut self.omega[..nb],
+        );
+        let (inv_mass, inv_inertia) = (&self.inv_mass[..nb], &self.inv_inertia[..nb]);
+        let (ext_force, ext_moment) = (&self.ext_force[..nb], &self.ext_moment[..nb]);
+        let (free, body_power) = (&self.free_body[..nb], &mut self.body_power[..nb]);
+        for b in 0..nb {
+            if !free[b] {
+                continue;
+            }
+            let ab = inv_mass[b] * force[b];
+            a[b] = ab;
+            let mb = mul_transpose(&rot[b], &moment[b]);
+            m_body[b] = mb;
+            if !first {
+                v[b] += h * ab;
+                l_body[b] += h * mb;
+            }
+            omega[b] = mul(&rot[b], &inv_inertia[b].component_mul(&l_body[b]));
+            body_power[b].0 = ext_force[b].dot(&v[b]) + ext_moment[b].dot(&omega[b]);
+        }
+        if first {
+            for b in (0..nb).filter(|&b| self.free_body[b]) {
                 self.reaction_force[b] = Vec3::zeros();
                 self.reaction_moment[b] = Vec3::zeros();
-                p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
+            }
+        }
+        for b in 0..nb {
+            if self.free_body[b] {
                 continue;
             }
             self.translational_acceleration(b, t, first);
             if self.rot_free[b] {
+                let mb = mul_transpose(&self.rot[b], &self.moment[b]);
+                self.m_body[b] = mb;
                 if !first {
-                    self.l_body[b] += h * mul_transpose(&self.rot[b], &self.moment[b]);
+                    self.l_body[b] += h * mb;
                 }
                 self.omega[b] = mul(
                     &self.rot[b],
@@ -379,9 +492,19 @@ impl<'m> CentralDifference<'m> {
             } else {
                 self.constrained_rotation(b, t, first);
             }
-            p_ext += self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]);
-            p_reac += self.reaction_force[b].dot(&self.v[b])
-                + self.reaction_moment[b].dot(&self.omega[b]);
+            self.body_power[b] = (
+                self.ext_force[b].dot(&self.v[b]) + self.ext_moment[b].dot(&self.omega[b]),
+                self.reaction_force[b].dot(&self.v[b])
+                    + self.reaction_moment[b].dot(&self.omega[b]),
+            );
+        }
+        let mut p_ext = 0.0;
+        let mut p_reac = 0.0;
+        for (&(pe, pr), &free) in self.body_power.iter().zip(&self.free_body) {
+            p_ext += pe;
+            if !free {
+                p_reac += pr;
+            }
         }
         let p_damp = self.damping_power;
         if !first {
@@ -398,24 +521,26 @@ impl<'m> CentralDifference<'m> {
         let (x, rot, v, w) = (&self.x, &self.rot, &self.v_pred, &self.omega_pred);
         let pts = &mut self.points;
         let offset = &pts.offset;
-        // Body by body over its contiguous points: each body's state is read once.
+        // Body by body over its contiguous points: each body's state is read once. A
+        // body's first point is its centre (offset zero): it moves with the body,
+        // without arithmetic (x + R 0 = x, up to the sign of a zero).
         let body = |b: usize,
                     range: std::ops::Range<usize>,
                     pos: &mut [Vec3],
                     vel: &mut [Vec3],
                     arm: &mut [Vec3]| {
             let (xb, rb, vb, wb) = (x[b], rot[b], v[b], w[b]);
-            let r = range.clone();
-            for (((p, pv), pa), o) in pos[r.clone()]
-                .iter_mut()
-                .zip(&mut vel[r.clone()])
-                .zip(&mut arm[r.clone()])
-                .zip(&offset[range])
-            {
-                let r = mul(&rb, o);
-                *pa = r;
-                *p = xb + r;
-                *pv = vb + cross(&wb, &r);
+            // Slices of one length, so the loop below runs without bounds checks.
+            let n = range.len();
+            let (pos, vel) = (&mut pos[range.clone()], &mut vel[range.clone()]);
+            let (arm, off) = (&mut arm[range.clone()], &offset[range]);
+            let (pos, vel, arm, off) = (&mut pos[..n], &mut vel[..n], &mut arm[..n], &off[..n]);
+            (pos[0], vel[0], arm[0]) = (xb, vb, Vec3::zeros());
+            for k in 1..n {
+                let r = mul(&rb, &off[k]);
+                arm[k] = r;
+                pos[k] = xb + r;
+                vel[k] = vb + cross(&wb, &r);
             }
         };
         if self.parallel {
@@ -435,6 +560,10 @@ impl<'m> CentralDifference<'m> {
                     {
                         let i = c * CHUNK + k;
                         let b = pts.body[i] as usize;
+                        if i == pts.first[b] {
+                            (*p, *pv, *pa) = (x[b], v[b], Vec3::zeros());
+                            continue;
+                        }
                         let r = mul(&rot[b], &offset[i]);
                         *pa = r;
                         *p = x[b] + r;
@@ -452,26 +581,28 @@ impl<'m> CentralDifference<'m> {
         let curves = &self.model.curves;
         let springs = &self.springs;
         let pts = &mut self.points;
+        let (pos, vel) = (&pts.pos, &pts.vel);
+        let blocks = self.spring_out.blocks_mut();
+        // Every spring writes its slot, block by block; each point then gathers its
+        // forces from its incidence list: no point is read-modified-written by
+        // consecutive springs, and the serial and parallel paths do the same arithmetic.
         if self.parallel {
-            let (pos, vel) = (&pts.pos, &pts.vel);
-            self.spring_out
-                .par_chunks_mut(CHUNK)
-                .enumerate()
-                .for_each(|(c, out)| {
-                    let _ftz = FlushToZero::new();
-                    for (k, o) in out.iter_mut().enumerate() {
-                        springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
-                    }
-                });
-            // The damping power task by task, in the order of the serial loop.
-            self.damping_power = self
-                .spring_out
-                .chunks(CHUNK)
-                .map(|out| {
-                    out.iter()
-                        .fold(0.0, |acc, o| acc + o.damping_force * o.rate)
-                })
-                .fold(0.0, |acc, part| acc + part);
+            let mut parts = [0.0; 64];
+            let mut power = 0.0;
+            // Block powers in groups (no allocation), then summed in block order.
+            for (g, group) in blocks.chunks_mut(64).enumerate() {
+                let parts = &mut parts[..group.len()];
+                group
+                    .par_iter_mut()
+                    .zip(parts.par_iter_mut())
+                    .enumerate()
+                    .for_each(|(c, (blk, part))| {
+                        let _ftz = FlushToZero::new();
+                        *part = springs.evaluate_block(g * 64 + c, pos, vel, curves, blk);
+                    });
+                power = parts.iter().fold(power, |acc, part| acc + part);
+            }
+            self.damping_power = power;
             let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
             pts.force
                 .par_chunks_mut(CHUNK)
@@ -479,43 +610,17 @@ impl<'m> CentralDifference<'m> {
                 .for_each(|(c, forces)| {
                     let _ftz = FlushToZero::new();
                     for (k, f) in forces.iter_mut().enumerate() {
-                        let p = c * CHUNK + k;
-                        let mut acc = Vec3::zeros();
-                        for &(i, sign) in &inc[first[p]..first[p + 1]] {
-                            acc += sign * out[i as usize].force_vector;
-                        }
-                        *f = acc;
+                        *f = gather(c * CHUNK + k, first, inc, out);
                     }
                 });
         } else {
-            // Evaluate every spring into its slot, then gather each point's forces from
-            // its incidence list: no point is read-modified-written by consecutive
-            // springs (legs that share a point would chain through the store buffer),
-            // and the arithmetic is the parallel path's, term for term.
-            let (pos, vel) = (&pts.pos, &pts.vel);
+            // On one thread a scatter, block by block while the block is in cache,
+            // adds the same terms in the same order as the gather, for less work.
             let mut power = 0.0;
-            for (c, out) in self.spring_out.chunks_mut(CHUNK).enumerate() {
-                let mut part = 0.0;
-                if springs.all_linear_two_way {
-                    for (k, o) in out.iter_mut().enumerate() {
-                        springs.evaluate_linear_into(c * CHUNK + k, pos, vel, o);
-                        part += o.damping_force * o.rate;
-                    }
-                } else {
-                    for (k, o) in out.iter_mut().enumerate() {
-                        springs.evaluate_into(c * CHUNK + k, pos, vel, curves, o);
-                        part += o.damping_force * o.rate;
-                    }
-                }
-                power += part;
-            }
-            let (first, inc, out) = (&self.incidence_first, &self.incidence, &self.spring_out);
-            for (p, f) in pts.force.iter_mut().enumerate() {
-                let mut acc = Vec3::zeros();
-                for &(i, sign) in &inc[first[p]..first[p + 1]] {
-                    acc += sign * out[i as usize].force_vector;
-                }
-                *f = acc;
+            pts.force.fill(Vec3::zeros());
+            for (c, blk) in blocks.iter_mut().enumerate() {
+                power += springs.evaluate_block(c, pos, vel, curves, blk);
+                springs.scatter_block(c, blk, &mut pts.force);
             }
             self.damping_power = power;
         }
@@ -543,17 +648,9 @@ impl<'m> CentralDifference<'m> {
             }
         }
         let pts = &self.points;
-        for b in 0..self.x.len() {
-            let mut f = self.ext_force[b];
-            let mut m = self.ext_moment[b];
-            let r = pts.of_body(b);
-            for (fp, arm) in pts.force[r.clone()].iter().zip(&pts.arm[r]) {
-                f += fp;
-                m += cross(arm, fp);
-            }
-            self.force[b] = f;
-            self.moment[b] = m;
-        }
+        let ext = (&self.ext_force[..], &self.ext_moment[..]);
+        let out = (&mut self.force[..], &mut self.moment[..]);
+        body_sums(pts, ext, out, |p| pts.force[p]);
     }
 
     fn translational_acceleration(&mut self, b: usize, t: f64, first: bool) {
@@ -672,7 +769,7 @@ impl<'m> CentralDifference<'m> {
     pub fn internal_energy(&self) -> f64 {
         let curves = &self.model.curves;
         (0..self.springs.len())
-            .map(|i| self.springs.energy(i, &self.spring_out[i], curves))
+            .map(|i| self.springs.energy(i, &self.spring_out.get(i), curves))
             .sum()
     }
 
@@ -749,7 +846,7 @@ impl<'m> CentralDifference<'m> {
         }
         let curves = &self.model.curves;
         for (i, s) in state.springs.iter_mut().enumerate() {
-            *s = self.springs.state(i, &self.spring_out[i], curves);
+            *s = self.springs.state(i, &self.spring_out.get(i), curves);
         }
         state.energies = self.energies();
     }
@@ -766,6 +863,16 @@ impl<'m> CentralDifference<'m> {
         }
     }
 
+    /// Result of spring i's last evaluation.
+    pub fn spring_out(&self, i: usize) -> SpringOut {
+        self.spring_out.get(i)
+    }
+
+    /// Results of every spring's last evaluation, in spring order.
+    pub fn spring_outs(&self) -> impl Iterator<Item = SpringOut> + '_ {
+        self.spring_out.iter()
+    }
+
     /// First body whose state is not finite, if any.
     pub fn first_non_finite_body(&self) -> Option<usize> {
         (0..self.x.len()).find(|&b| {
@@ -779,7 +886,7 @@ impl<'m> CentralDifference<'m> {
     pub fn most_strained_spring(&self) -> Option<usize> {
         (0..self.springs.len()).max_by(|&i, &j| {
             let s = |k: usize| {
-                let e = (self.spring_out[k].length - self.springs.params[k].free_length).abs()
+                let e = (self.spring_out.get(k).length - self.springs.params[k].free_length).abs()
                     / self.springs.params[k].free_length.max(f64::MIN_POSITIVE);
                 if e.is_nan() { f64::INFINITY } else { e }
             };
