@@ -42,7 +42,11 @@ impl<W: Write> Listing<W> {
         if ts.system.is_finite() {
             item(w, "system estimate, whole model at t = 0", Sci(ts.system))?;
         } else {
-            item(w, "system estimate, whole model at t = 0", "none (no element)")?;
+            item(
+                w,
+                "system estimate, whole model at t = 0",
+                "none (no element)",
+            )?;
         }
         match ts.limiting_spring {
             Some(s) => item(
