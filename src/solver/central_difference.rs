@@ -64,6 +64,8 @@ pub struct CentralDifference<'m> {
     rot_free: Vec<bool>,
     /// Bodies with all six degrees of freedom free (the common case of `evaluate`).
     free_body: Vec<bool>,
+    /// Gravity or applied loads present (otherwise external forces are zero throughout).
+    has_external: bool,
     /// Power of the external loads and of the reactions on each body (scratch of `evaluate`).
     body_power: Vec<(f64, f64)>,
     /// Bodies whose three rotations are free (they rotate by the splitting).
@@ -232,6 +234,7 @@ impl<'m> CentralDifference<'m> {
             reaction_moment: zeros,
             modes,
             free_body: (0..nb).map(|b| trans_free[b] && rot_free[b]).collect(),
+            has_external: model.solution.gravity != Vec3::zeros() || !model.loads.is_empty(),
             body_power: vec![(0.0, 0.0); nb],
             trans_free,
             rot_free,
@@ -452,6 +455,7 @@ impl<'m> CentralDifference<'m> {
         let (inv_mass, inv_inertia) = (&self.inv_mass[..nb], &self.inv_inertia[..nb]);
         let (ext_force, ext_moment) = (&self.ext_force[..nb], &self.ext_moment[..nb]);
         let (free, body_power) = (&self.free_body[..nb], &mut self.body_power[..nb]);
+        let has_external = self.has_external;
         for b in 0..nb {
             if !free[b] {
                 continue;
@@ -465,7 +469,11 @@ impl<'m> CentralDifference<'m> {
                 l_body[b] += h * mb;
             }
             omega[b] = mul(&rot[b], &inv_inertia[b].component_mul(&l_body[b]));
-            body_power[b].0 = ext_force[b].dot(&v[b]) + ext_moment[b].dot(&omega[b]);
+            body_power[b].0 = if has_external {
+                ext_force[b].dot(&v[b]) + ext_moment[b].dot(&omega[b])
+            } else {
+                0.0
+            };
         }
         if first {
             for b in (0..nb).filter(|&b| self.free_body[b]) {
@@ -629,9 +637,12 @@ impl<'m> CentralDifference<'m> {
     /// Element forces gathered on bodies, plus gravity and applied loads.
     fn body_forces(&mut self, t: f64) {
         let g = self.model.solution.gravity;
-        for b in 0..self.x.len() {
-            self.ext_force[b] = self.mass[b] * g;
-            self.ext_moment[b] = Vec3::zeros();
+        // Without gravity and loads the external forces stay zero from `new`.
+        if self.has_external {
+            for b in 0..self.x.len() {
+                self.ext_force[b] = self.mass[b] * g;
+                self.ext_moment[b] = Vec3::zeros();
+            }
         }
         let curves = &self.model.curves;
         for &(p, dof, ref f) in &self.loads {
