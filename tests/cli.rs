@@ -20,6 +20,32 @@ fn scratch(name: &str) -> PathBuf {
     d
 }
 
+/// Runs `hsm run -q` on a copy of a shipped deck with its control card edited (the
+/// text `from` replaced by `to`, which must be present), named `name`.hsm, into
+/// `<scratch>/out`. Returns the process output and the output folder.
+fn run_edited(
+    deck_name: &str,
+    from: &str,
+    to: &str,
+    name: &str,
+) -> (std::process::Output, PathBuf) {
+    let text = std::fs::read_to_string(deck(deck_name)).unwrap();
+    assert!(text.contains(from), "{deck_name} has no `{from}`");
+    let dir = scratch(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.hsm"));
+    std::fs::write(&path, text.replacen(from, to, 1)).unwrap();
+    let out = dir.join("out");
+    let o = hsm()
+        .args(["run", "-q"])
+        .arg(&path)
+        .arg("-o")
+        .arg(&out)
+        .output()
+        .unwrap();
+    (o, out)
+}
+
 #[test]
 fn run_writes_listing_csv_and_plot_file_with_the_last_row_at_the_end_time() {
     let out = scratch("run");
@@ -81,20 +107,12 @@ fn input_errors_exit_2_and_write_nothing() {
 fn run_past_the_critical_step_exits_1_names_time_and_estimate_and_keeps_results() {
     // The peer chain with DT = 5.83e-4, 0.95 of its critical step at t = 0 (6.13e-4):
     // as the head turns, the limit falls below that and the run must stop.
-    let text = std::fs::read_to_string(deck("chain_n8.hsm")).unwrap();
-    let text = text.replacen("      0.25      1E-5 ", "      0.25   5.83E-4 ", 1);
-    let dir = scratch("too-large-step");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("chain_dt.hsm");
-    std::fs::write(&path, text).unwrap();
-    let out = dir.join("out");
-    let o = hsm()
-        .args(["run", "-q"])
-        .arg(&path)
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let (o, out) = run_edited(
+        "chain_n8.hsm",
+        "      0.25      1E-5 ",
+        "      0.25   5.83E-4 ",
+        "chain_dt",
+    );
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
     assert!(err.contains("run stopped at t = "), "{err}");
@@ -111,24 +129,19 @@ fn run_past_the_critical_step_exits_1_names_time_and_estimate_and_keeps_results(
 
 #[test]
 fn a_deck_step_above_the_initial_estimate_never_starts() {
-    let text = std::fs::read_to_string(deck("dri_step.hsm")).unwrap();
-    let text = text.replacen("       0.3      1E-5", "       0.3     0.032", 1);
-    let dir = scratch("step-at-start");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("dri_dt.hsm");
-    std::fs::write(&path, text).unwrap();
-    let o = hsm()
-        .args(["run", "-q"])
-        .arg(&path)
-        .arg("-o")
-        .arg(dir.join("out"))
-        .output()
-        .unwrap();
+    let (o, _) = run_edited(
+        "dri_step.hsm",
+        "       0.3      1E-5",
+        "       0.3     0.032",
+        "dri_dt",
+    );
     assert_eq!(o.status.code(), Some(1));
     let err = String::from_utf8_lossy(&o.stderr);
-    // The DRI critical step: (2/omega)(sqrt(1 + 4 zeta^2) - 2 zeta) = 2.4490e-2.
+    // The DRI critical step of hsm's scheme, (2/omega)(sqrt(1 + 4 zeta^2) - 2 zeta).
+    let (omega, zeta) = (52.9f64, 0.224f64);
+    let limit = 2.0 / omega * ((1.0 + 4.0 * zeta * zeta).sqrt() - 2.0 * zeta);
     assert!(
-        err.contains("run stopped at t = 0.000000e0") && err.contains("2.4490e-2"),
+        err.contains("run stopped at t = 0.000000e0") && err.contains(&format!("{limit:.4e}")),
         "{err}"
     );
 }
@@ -170,20 +183,12 @@ fn every_command_has_help() {
 fn with_dt_blank_the_listing_reports_how_the_step_followed_the_estimate() {
     // The peer chain with DT blank: its critical step falls as the head turns (see
     // tests/time_step_limit.rs), so the run lowers its step once.
-    let text = std::fs::read_to_string(deck("chain_n8.hsm")).unwrap();
-    let text = text.replacen("      0.25      1E-5 ", "      0.25           ", 1);
-    let dir = scratch("blank-dt");
-    std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join("chain_auto.hsm");
-    std::fs::write(&path, text).unwrap();
-    let out = dir.join("out");
-    let o = hsm()
-        .args(["run", "-q"])
-        .arg(&path)
-        .arg("-o")
-        .arg(&out)
-        .output()
-        .unwrap();
+    let (o, out) = run_edited(
+        "chain_n8.hsm",
+        "      0.25      1E-5 ",
+        "      0.25           ",
+        "chain_auto",
+    );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let listing = std::fs::read_to_string(out.join("chain_auto.lst")).unwrap();
     assert!(
