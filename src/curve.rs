@@ -32,6 +32,21 @@ impl Curve {
         y0 + (y1 - y0) * (x - x0) / (x1 - x0)
     }
 
+    /// Slope of the function at `x` (of the segment that contains it; zero where a
+    /// held end applies).
+    pub fn slope(&self, x: f64) -> f64 {
+        let n = self.x.len();
+        if n == 1 {
+            return 0.0;
+        }
+        let hold = self.extrapolation == Extrapolation::Hold;
+        if hold && (x < self.x[0] || x > self.x[n - 1]) {
+            return 0.0;
+        }
+        let i = self.segment(x);
+        (self.y[i + 1] - self.y[i]) / (self.x[i + 1] - self.x[i])
+    }
+
     /// Largest |slope| of the function (used for the critical time step of springs).
     pub fn max_abs_slope(&self) -> f64 {
         self.x
@@ -101,6 +116,10 @@ mod tests {
         assert_eq!(c.eval(9.0), 0.0);
         assert_eq!(c.eval(1.0), 2.0);
         assert_eq!(c.max_abs_slope(), 2.0);
+        assert_eq!(
+            (c.slope(0.5), c.slope(2.0), c.slope(-1.0), c.slope(9.0)),
+            (2.0, -1.0, 0.0, 0.0)
+        );
     }
 
     #[test]

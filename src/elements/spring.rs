@@ -9,8 +9,9 @@
 //! acts, its total force is clipped at zero so a damper never makes a ligament push
 //! or a facet pull. The force +f u acts on P1 and -f u on P2.
 
-use crate::model::{Curve, Model, Spring, SpringAction, SpringLaw, Vec3};
+use crate::model::{Curve, Mat3, Model, Spring, SpringAction, SpringLaw, Vec3};
 use crate::state::SpringState;
+use nalgebra::Matrix6;
 
 /// Elastic law of one spring, resolved for the loop.
 #[derive(Debug, Clone, Copy)]
@@ -394,6 +395,57 @@ impl SpringGroup {
             damping_force: o.damping_force,
             energy: self.energy(i, o, curves),
         }
+    }
+
+    /// Tangent stiffness K = -dF/dx and damping C = -dF/dv of spring `i` with respect to
+    /// the positions and velocities of its two points, ordered (point 1, point 2), where F
+    /// is the force on each point (+f u on point 1, -f u on point 2). With d = x2 - x1,
+    /// L = |d|, u = d / L, P = I - u u^T, the relative velocity w = v2 - v1 and the law's
+    /// slope k_t at the current deflection:
+    ///   K22 = k_t u u^T + (f / L) P + (c / L) u (P w)^T,   K11 = K22, K12 = K21 = -K22,
+    ///   C22 = c u u^T,                                      C11 = C22, C12 = C21 = -C22
+    /// (zero while a one-sided spring is disengaged or its force is clipped to zero).
+    /// For implicit, static and modal solutions; the explicit loop does not use it.
+    pub fn tangent(
+        &self,
+        i: usize,
+        pos: &[Vec3],
+        vel: &[Vec3],
+        curves: &[Curve],
+    ) -> (Matrix6<f64>, Matrix6<f64>) {
+        let p = &self.params[i];
+        let o = self.evaluate(i, pos, vel, curves);
+        let (mut k, mut c) = (Matrix6::zeros(), Matrix6::zeros());
+        let Some((length, u, _)) = kinematics(p, pos, vel) else {
+            return (k, c);
+        };
+        let e = length - p.free_length;
+        let engaged_at = match p.action {
+            SpringAction::Both => Some(e),
+            SpringAction::TensionOnly => {
+                (e - p.slack > 0.0 && o.force > 0.0).then_some(e - p.slack)
+            }
+            SpringAction::CompressionOnly => (e < 0.0 && o.force < 0.0).then_some(e),
+        };
+        let Some(x) = engaged_at else {
+            return (k, c);
+        };
+        let kt = match p.law {
+            Law::Linear(k) => k,
+            Law::Tabulated { curve, scale } => scale * curves[curve].slope(x),
+        };
+        let [a, b] = ends(p);
+        let w = vel[b] - vel[a];
+        let proj = Mat3::identity() - u * u.transpose();
+        let k22 = kt * u * u.transpose()
+            + (o.force / length) * proj
+            + (p.damping / length) * u * (proj * w).transpose();
+        let c22 = p.damping * u * u.transpose();
+        for (r, c0, sign) in [(0, 0, 1.0), (3, 3, 1.0), (0, 3, -1.0), (3, 0, -1.0)] {
+            k.fixed_view_mut::<3, 3>(r, c0).copy_from(&(sign * k22));
+            c.fixed_view_mut::<3, 3>(r, c0).copy_from(&(sign * c22));
+        }
+        (k, c)
     }
 
     /// Largest stiffness the law can show (for the time-step estimate).
