@@ -2,3 +2,4 @@
 //! together and computes their forces in one loop over the group.
 
 pub mod spring;
+pub mod three_parameter;
