@@ -32,16 +32,7 @@ pub struct ThreeParameterState {
     pub total: f64,
 }
 
-/// 1 - exp(-x) and x - (1 - exp(-x)), accurate for small x too.
-fn decay_terms(x: f64) -> (f64, f64) {
-    let one_minus_e = -(-x).exp_m1();
-    let rest = if x < 1e-3 {
-        x * x * (0.5 - x / 6.0 + x * x / 24.0)
-    } else {
-        x - one_minus_e
-    };
-    (one_minus_e, rest)
-}
+use super::relaxation::relax;
 
 impl ThreeParameterSolid {
     /// Force at total elongation r2 for the junction state `s` (tension positive).
@@ -52,19 +43,15 @@ impl ThreeParameterSolid {
     /// Advances the state over a step `h` in which the total elongation goes linearly from
     /// `s.total` to `r2`; returns the force at the end of the step.
     pub fn advance(&self, s: &mut ThreeParameterState, r2: f64, h: f64) -> f64 {
+        // The junction relaxes with tau = c / (k1 + k2) towards k2 r2 / (k1 + k2).
         let k = self.k1 + self.k2;
-        let (a, b) = (
+        let r1 = relax(
+            s.kelvin,
+            self.c / k,
             self.k2 * s.total / k,
-            self.k2 * (r2 - s.total) / (k * h.max(f64::MIN_POSITIVE)),
+            self.k2 * r2 / k,
+            h,
         );
-        let r1 = if self.c == 0.0 {
-            // No dashpot: the junction follows at once.
-            self.k2 * r2 / k
-        } else {
-            let tau = self.c / k;
-            let (one_minus_e, rest) = decay_terms(h / tau);
-            s.kelvin * (1.0 - one_minus_e) + a * one_minus_e + b * tau * rest
-        };
         let mut next = ThreeParameterState {
             kelvin: r1,
             total: r2,
@@ -81,35 +68,5 @@ impl ThreeParameterSolid {
         }
         *s = next;
         self.force(s, r2)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn decay_terms_are_continuous_across_the_series_switch() {
-        for x in [1e-9, 1e-5, 9.99e-4, 1.001e-3, 0.1, 3.0] {
-            let (a, b) = decay_terms(x);
-            assert!((a - (1.0 - (-x).exp())).abs() < 1e-15 + 1e-12 * a);
-            // Reference: the series to x^7 below 0.01 (where the subtraction cancels),
-            // the subtraction itself above.
-            let exact = if x < 0.01 {
-                let mut term = x;
-                let mut sum = 0.0;
-                for n in 2..=7 {
-                    term *= -x / n as f64;
-                    sum -= term;
-                }
-                sum
-            } else {
-                x - (1.0 - (-x).exp())
-            };
-            assert!(
-                (b - exact).abs() <= 1e-9 * exact.abs(),
-                "x {x}: {b} vs {exact}"
-            );
-        }
     }
 }
