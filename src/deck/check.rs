@@ -44,32 +44,26 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     // Nodes: one id space for primary and secondary nodes.
     let mut nodes: HashMap<u32, (NodeRef, usize)> = HashMap::new();
     for (i, p) in raw.primaries.iter().enumerate() {
-        if let Some(id) = p.id {
-            if let Some(&(_, line)) = nodes.get(&id) {
-                sink.error(
-                    "E201",
-                    &p.id_loc,
-                    format!("node id {id} is already defined on line {line}"),
-                    "an id no other node has",
-                );
-            } else {
-                nodes.insert(id, (NodeRef::Primary(i), p.id_loc.line));
-            }
-        }
+        define(
+            &mut nodes,
+            p.id,
+            &p.id_loc,
+            NodeRef::Primary(i),
+            "E201",
+            "node",
+            sink,
+        );
     }
     for (i, s) in raw.secondaries.iter().enumerate() {
-        if let Some(id) = s.id {
-            if let Some(&(_, line)) = nodes.get(&id) {
-                sink.error(
-                    "E201",
-                    &s.id_loc,
-                    format!("node id {id} is already defined on line {line}"),
-                    "an id no other node has",
-                );
-            } else {
-                nodes.insert(id, (NodeRef::Secondary(i), s.id_loc.line));
-            }
-        }
+        define(
+            &mut nodes,
+            s.id,
+            &s.id_loc,
+            NodeRef::Secondary(i),
+            "E201",
+            "node",
+            sink,
+        );
     }
     // Parents resolved once every id is known (a node may come after its users).
     let mut sec_body: Vec<Option<usize>> = Vec::new();
@@ -117,23 +111,9 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     };
 
     // Curves.
-    let mut curves: HashMap<u32, usize> = HashMap::new();
+    let mut curves: HashMap<u32, (usize, usize)> = HashMap::new();
     for (i, c) in raw.curves.iter().enumerate() {
-        if let Some(id) = c.id {
-            if let Some(&j) = curves.get(&id) {
-                sink.error(
-                    "E202",
-                    &c.id_loc,
-                    format!(
-                        "curve id {id} is already defined on line {}",
-                        raw.curves[j].id_loc.line
-                    ),
-                    "an id no other curve has",
-                );
-            } else {
-                curves.insert(id, i);
-            }
-        }
+        define(&mut curves, c.id, &c.id_loc, i, "E202", "curve", sink);
         if c.complete {
             for k in 1..c.x.len() {
                 if c.x[k] <= c.x[k - 1] {
@@ -158,7 +138,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     let mut curve_ref = |id: Option<u32>, loc: &Loc, sink: &mut Sink| -> Option<usize> {
         let id = id?;
         match curves.get(&id) {
-            Some(&i) => {
+            Some(&(i, _)) => {
                 used[i] = true;
                 Some(i)
             }
@@ -207,24 +187,10 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     };
 
     // Springs.
-    let mut spring_ids: HashMap<u32, usize> = HashMap::new();
+    let mut spring_ids: HashMap<u32, (usize, usize)> = HashMap::new();
     let mut springs = Vec::new();
     for (i, s) in raw.springs.iter().enumerate() {
-        if let Some(id) = s.id {
-            if let Some(&j) = spring_ids.get(&id) {
-                sink.error(
-                    "E203",
-                    &s.id_loc,
-                    format!(
-                        "spring id {id} is already defined on line {}",
-                        raw.springs[j].id_loc.line
-                    ),
-                    "an id no other spring has",
-                );
-            } else {
-                spring_ids.insert(id, i);
-            }
-        }
+        define(&mut spring_ids, s.id, &s.id_loc, i, "E203", "spring", sink);
         let a = lookup(s.nodes[0], &s.node_locs[0], sink);
         let b = lookup(s.nodes[1], &s.node_locs[1], sink);
         let curve = curve_ref(s.curve, &s.curve_loc, sink);
@@ -423,7 +389,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         for (id, loc) in &o.ids {
             let idx = match o.kind {
                 OutKind::Spring => match spring_ids.get(id) {
-                    Some(&i) => Some(i),
+                    Some(&(i, _)) => Some(i),
                     None => {
                         sink.error(
                             "E204",
@@ -575,4 +541,29 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             .map(|(channel, title)| PlotRequest { channel, title })
             .collect(),
     })
+}
+
+/// Defines `id` (when the card gave one) as `value`, remembering the line it is defined
+/// on. An id already defined is error `code`, naming the earlier line; the first
+/// definition stands.
+fn define<T>(
+    ids: &mut HashMap<u32, (T, usize)>,
+    id: Option<u32>,
+    loc: &Loc,
+    value: T,
+    code: &'static str,
+    kind: &str,
+    sink: &mut Sink,
+) {
+    let Some(id) = id else { return };
+    if let Some((_, line)) = ids.get(&id) {
+        sink.error(
+            code,
+            loc,
+            format!("{kind} id {id} is already defined on line {line}"),
+            format!("an id no other {kind} has"),
+        );
+    } else {
+        ids.insert(id, (value, loc.line));
+    }
 }
