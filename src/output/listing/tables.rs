@@ -86,35 +86,27 @@ impl<W: Write> Listing<W> {
             c.labels.time,
             state.step
         )?;
-        writeln!(w)?;
-        writeln!(w, "   body displacement from initial and planar rotation")?;
-        write!(w, "{}", c.hdr_disp)?;
-        for (k, b) in state.bodies.iter().enumerate() {
-            write!(w, "{:>ID_W$}", c.body_ids[k])?;
-            for i in [3, 4, 5, 12, 13, 14] {
-                write!(w, "{}", Sci(body_value(i, b, &c.initial[k])))?;
-            }
+        // Three tables of six body channels each (indices into BODY_CHANNELS).
+        let tables = [
+            (
+                "body displacement from initial and planar rotation",
+                &c.hdr_disp,
+                [3, 4, 5, 12, 13, 14],
+            ),
+            ("body velocity", &c.hdr_vel, [6, 7, 8, 15, 16, 17]),
+            ("body acceleration", &c.hdr_acc, [9, 10, 11, 18, 19, 20]),
+        ];
+        for (title, header, channels) in tables {
             writeln!(w)?;
-        }
-        writeln!(w)?;
-        writeln!(w, "   body velocity")?;
-        write!(w, "{}", c.hdr_vel)?;
-        for (k, b) in state.bodies.iter().enumerate() {
-            write!(w, "{:>ID_W$}", c.body_ids[k])?;
-            for i in [6, 7, 8, 15, 16, 17] {
-                write!(w, "{}", Sci(body_value(i, b, &c.initial[k])))?;
+            writeln!(w, "   {title}")?;
+            write!(w, "{header}")?;
+            for (k, b) in state.bodies.iter().enumerate() {
+                write!(w, "{:>ID_W$}", c.body_ids[k])?;
+                for i in channels {
+                    write!(w, "{}", Sci(body_value(i, b, &c.initial[k])))?;
+                }
+                writeln!(w)?;
             }
-            writeln!(w)?;
-        }
-        writeln!(w)?;
-        writeln!(w, "   body acceleration")?;
-        write!(w, "{}", c.hdr_acc)?;
-        for (k, b) in state.bodies.iter().enumerate() {
-            write!(w, "{:>ID_W$}", c.body_ids[k])?;
-            for i in [9, 10, 11, 18, 19, 20] {
-                write!(w, "{}", Sci(body_value(i, b, &c.initial[k])))?;
-            }
-            writeln!(w)?;
         }
         if c.constrained.iter().any(|&x| x) {
             writeln!(w)?;
