@@ -8,7 +8,7 @@ mod beam_common;
 use beam_common::*;
 use hsm::builder::ModelBuilder;
 use hsm::elements::beam::BeamFamily;
-use hsm::elements::family::ElementFamily;
+use hsm::elements::family::{ElementFamily, Tangent};
 use hsm::model::{Mat3, Model, Vec3};
 use hsm::solver::CentralDifference;
 
@@ -43,6 +43,7 @@ fn steps_and_tangents_with_beams_allocate_nothing() {
     let mut s = CentralDifference::new(&model, 1e-6);
     let family = BeamFamily::new(&model, &|n| s.points.index(n));
     let mut state = s.new_state();
+    let mut tangent = Tangent::zeros(2);
     s.step();
     let before = mine();
     for _ in 0..500 {
@@ -52,7 +53,8 @@ fn steps_and_tangents_with_beams_allocate_nothing() {
     let k = s.kinematics(s.time(), 0.0);
     let mut trace = 0.0;
     for i in 0..family.len() {
-        trace += family.tangent(i, &k).stiffness.trace();
+        family.tangent_into(i, &k, &mut tangent);
+        trace += tangent.stiffness.trace();
     }
     let serial = mine() - before;
     assert!(trace > 0.0);

@@ -79,7 +79,7 @@ fn largest_loads(family: &BeamFamily, model: &Model) -> (f64, f64) {
         let l0 =
             (model.initial_position(beam.nodes[1]) - model.initial_position(beam.nodes[0])).norm();
         let ea = beam.section.e * beam.section.area;
-        let loads = family.loads(i);
+        let loads = family.end_loads(i);
         for e in 0..2 {
             f = f.max(loads.force[e].norm() / ea);
             m = m.max(loads.moment[e].norm() / (ea * l0));
@@ -139,7 +139,7 @@ fn loads_of_a_deformed_moving_beam_turn_with_a_rigid_rotation_of_its_state() {
     k.vel = vec![Vec3::new(0.3, -0.2, 0.5), Vec3::new(-0.4, 0.6, 0.1)];
     k.omega = vec![Vec3::new(1.1, -0.7, 0.4), Vec3::new(-0.5, 0.9, 1.3)];
     family.evaluate(&k.view());
-    let before = family.loads(0);
+    let before = family.end_loads(0);
     let scale = before.force[0].norm() + before.moment[0].norm();
     for q in [
         rotation_of(&(Vec3::new(1.0, 2.0, -0.7).normalize() * 0.5 * std::f64::consts::PI)),
@@ -154,7 +154,7 @@ fn loads_of_a_deformed_moving_beam_turn_with_a_rigid_rotation_of_its_state() {
             turned.turn[p] = q * k.turn[p];
         }
         family.evaluate(&turned.view());
-        let after = family.loads(0);
+        let after = family.end_loads(0);
         let mut err = 0.0f64;
         for e in 0..2 {
             err = err.max((after.force[e] - q * before.force[e]).norm());

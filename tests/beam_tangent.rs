@@ -13,11 +13,12 @@ use hsm::elements::family::{
     ElementFamily, KinematicsBuffers, Matrix12, numerical_tangent, rotation_of,
 };
 use hsm::model::Vec3;
+use nalgebra::DMatrix;
 
 const TOWARDS: Vec3 = Vec3::new(0.3, -0.1, 1.0);
 
 /// Largest entry of |a - b| over the largest entry of |b|.
-fn relative(a: &Matrix12, b: &Matrix12) -> f64 {
+fn relative(a: &DMatrix<f64>, b: &DMatrix<f64>) -> f64 {
     (a - b).amax() / b.amax()
 }
 
@@ -73,7 +74,7 @@ fn check_against_finite_differences(shear: bool, beta: f64, amplitude: f64) -> (
         (x2 - x1).norm(),
     );
     let material = d.b.transpose() * local_stiffness(&section(shear), (x2 - x1).norm()) * d.b;
-    let geometric = (t.stiffness - material).amax() / t.stiffness.amax();
+    let geometric = (&t.stiffness - material).amax() / t.stiffness.amax();
     println!("  geometric share of the stiffness {geometric:.1e}");
     assert!(
         geometric > 1e-3,
@@ -164,7 +165,10 @@ fn undeformed_tangent_is_the_timoshenko_space_frame_stiffness_rotated_to_the_bea
                 .copy_from(&e.transpose());
         }
         let expected = rotate.transpose() * przemieniecki(&s, (x2 - x1).norm()) * rotate;
-        let err = relative(&t.stiffness, &expected);
+        let err = relative(
+            &t.stiffness,
+            &DMatrix::from_column_slice(12, 12, expected.as_slice()),
+        );
         println!("shear {shear}: undeformed tangent vs Przemieniecki {err:.2e}");
         assert!(err < 1e-12, "{err:e}");
     }

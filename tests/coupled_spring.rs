@@ -194,7 +194,7 @@ fn small_motion_stiffness_is_panjabis_u_phi_psi_s_psi_phi_u() {
             let k = fx.pair.kinematics(&motion);
             family.evaluate(&k.view());
             let centre = [0, 1].map(|i| fx.pair.centre[i] + motion[i].shift);
-            q[s] = body_loads(&family.loads(0), &k.pos, &centre, &phi);
+            q[s] = body_loads(&family.end_loads(0), &k.pos, &centre, &phi);
         }
         for (a, (plus, minus)) in q[0].iter().zip(&q[1]).enumerate() {
             let column = -(plus - minus) / (2.0 * h);
@@ -265,7 +265,7 @@ fn coupling_term_gives_the_coupled_reaction_with_its_sign_and_arm() {
     motion[1].shift = dx * ex;
     let k = pair.kinematics(&motion);
     family.evaluate(&k.view());
-    let l = family.loads(0);
+    let l = family.end_loads(0);
     let d = k.pos[1] - k.pos[0];
     assert!(close(l.force[1], -kxx * dx * ex, kxx * dx));
     assert!(close(l.moment[1], -kxry * dx * ey, kxry * dx));
@@ -295,7 +295,7 @@ fn coupling_term_gives_the_coupled_reaction_with_its_sign_and_arm() {
         pair.point[1] - pair.centre[1] - motion[1].turn * (pair.point[1] - pair.centre[1]);
     let k = pair.kinematics(&motion);
     family.evaluate(&k.view());
-    let l = family.loads(0);
+    let l = family.end_loads(0);
     assert!((k.pos[1] - pair.point[1]).norm() < 1e-15);
     assert!(close(l.force[1], -kxry * ry * ex, kxry * ry));
     assert!(close(l.moment[1], -kry * ry * ey, kry * ry));
@@ -318,7 +318,7 @@ fn rigid_motion_of_the_pair_gives_no_load() {
     deformed[1].v = Vec3::new(0.1, 0.0, -0.2);
     let base = fx.pair.kinematics(&deformed);
     family.evaluate(&base.view());
-    let base_loads = family.loads(0);
+    let base_loads = family.end_loads(0);
     let mut worst: f64 = 0.0;
     for (axis, angle) in [
         (Vec3::new(1.0, 2.0, -0.5), 0.7),
@@ -331,7 +331,7 @@ fn rigid_motion_of_the_pair_gives_no_load() {
         let motion = [0, 1].map(|b| BodyMotion::rigid(fx.pair.centre[b], r, o, c, v, w));
         let k = fx.pair.kinematics(&motion);
         let power = family.evaluate(&k.view());
-        let l = family.loads(0);
+        let l = family.end_loads(0);
         for e in 0..2 {
             worst = worst.max(l.force[e].norm()).max(l.moment[e].norm() / 0.03);
         }
@@ -347,7 +347,7 @@ fn rigid_motion_of_the_pair_gives_no_load() {
             }
         });
         family.evaluate(&fx.pair.kinematics(&moved).view());
-        let l = family.loads(0);
+        let l = family.end_loads(0);
         for e in 0..2 {
             let df = (l.force[e] - r * base_loads.force[e]).norm();
             let dm = (l.moment[e] - r * base_loads.moment[e]).norm();
@@ -410,7 +410,12 @@ fn tangent_matches_finite_differences_at_a_deformed_moving_state() {
         );
         rm.tangent(&fx.stiffness, &fx.damping, &Vector6::zeros())
     };
-    assert!(normalised_error(&material.stiffness, &numeric.stiffness) > 1e-3);
+    assert!(
+        normalised_error(
+            &nalgebra::DMatrix::from_column_slice(12, 12, material.stiffness.as_slice()),
+            &numeric.stiffness
+        ) > 1e-3
+    );
 }
 
 /// Body on a grounded spring: the squared frequencies of small free vibration are the
@@ -544,13 +549,13 @@ fn parallel_evaluation_gives_the_serial_bits() {
         k.omega[b] = 10.0 * rng.vec();
     }
     let serial_power = family.evaluate(&k.view());
-    let serial: Vec<EndLoads> = (0..n).map(|i| family.loads(i)).collect();
+    let serial: Vec<EndLoads> = (0..n).map(|i| family.end_loads(i)).collect();
     let mut view = k.view();
     view.parallel = true;
     let parallel_power = family.evaluate(&view);
     assert_eq!(serial_power.to_bits(), parallel_power.to_bits());
     for (i, s) in serial.iter().enumerate() {
-        assert_eq!(*s, family.loads(i), "element {i}");
+        assert_eq!(*s, family.end_loads(i), "element {i}");
     }
     assert!(serial_power > 0.0);
 }

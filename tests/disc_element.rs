@@ -157,7 +157,7 @@ fn each_of_the_nine_motions_reproduces_its_curve_through_the_element() {
         for x in scales.map(|s| sign * s) {
             let k = seg.imposed(d, x, 0.0);
             family.evaluate(&k.view());
-            let l = family.loads(0);
+            let l = family.end_loads(0);
             let got = seg.resistance(&l);
             let (y, w) = fit_value(&dofs[d], x);
             let err = (got[d] - y).abs() / y.abs();
@@ -217,7 +217,7 @@ fn flexion_and_extension_differ_and_symmetric_motions_are_odd() {
     let mut family = DiscFamily::new(&model, &point_of);
     let mut load = |d: usize, x: f64| {
         family.evaluate(&seg.imposed(d, x, 0.0).view());
-        seg.resistance(&family.loads(0))[d]
+        seg.resistance(&family.end_loads(0))[d]
     };
     let (flexion, extension) = (load(FLEXION, 0.1), load(FLEXION, -0.1));
     assert!((flexion - 0.11).abs() < 1e-13 && (extension + 0.21).abs() < 1e-13);
@@ -282,7 +282,7 @@ fn tabulated_response_follows_its_curve_and_its_integral() {
         let mut k = seg.imposed(AXIAL, x, 0.0);
         k.curves = model.curves.clone();
         family.evaluate(&k.view());
-        let got = seg.resistance(&family.loads(0))[AXIAL];
+        let got = seg.resistance(&family.end_loads(0))[AXIAL];
         assert!(
             (got - 1.2 * y).abs() <= 1e-11 * y.abs(),
             "X = {x}: {got} vs {}",
@@ -309,7 +309,7 @@ fn damping_acts_per_degree_of_freedom() {
     for d in 0..6 {
         let rate = if d < 3 { 0.7 } else { -3.0 };
         let power = family.evaluate(&seg.imposed(d, 0.0, rate).view());
-        let got = seg.resistance(&family.loads(0));
+        let got = seg.resistance(&family.end_loads(0));
         let expected = dofs[d].damping * rate;
         assert!(
             (got[d] - expected).abs() <= 1e-12 * expected.abs(),
@@ -340,7 +340,7 @@ fn rigid_motion_of_the_segment_gives_no_load() {
         let (v, w) = (Vec3::new(1.0, 2.0, -0.5), Vec3::new(-5.0, 8.0, 2.0));
         let motion = [0, 1].map(|b| BodyMotion::rigid(seg.pair.centre[b], r, o, c, v, w));
         let power = family.evaluate(&seg.pair.kinematics(&motion).view());
-        let l = family.loads(0);
+        let l = family.end_loads(0);
         let worst = (0..2)
             .map(|e| l.force[e].norm().max(l.moment[e].norm() / 0.015))
             .fold(0.0, f64::max);
@@ -543,7 +543,7 @@ fn parallel_evaluation_gives_the_serial_bits() {
         k.omega[b] = rng.vec();
     }
     let serial_power = family.evaluate(&k.view());
-    let serial: Vec<EndLoads> = (0..n).map(|i| family.loads(i)).collect();
+    let serial: Vec<EndLoads> = (0..n).map(|i| family.end_loads(i)).collect();
     let serial_energy = family.energy();
     let mut view = k.view();
     view.parallel = true;
@@ -551,6 +551,6 @@ fn parallel_evaluation_gives_the_serial_bits() {
     assert_eq!(serial_power.to_bits(), parallel_power.to_bits());
     assert_eq!(serial_energy.to_bits(), family.energy().to_bits());
     for (i, s) in serial.iter().enumerate() {
-        assert_eq!(*s, family.loads(i), "element {i}");
+        assert_eq!(*s, family.end_loads(i), "element {i}");
     }
 }

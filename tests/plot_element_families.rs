@@ -107,7 +107,7 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
     let ends = plot
         .families
         .iter()
-        .flat_map(|f| f.elements.iter().map(|e| e.ends));
+        .flat_map(|f| f.elements.iter().map(|e| e.ends.clone()));
     for (s, e) in lines.zip(ends) {
         assert_eq!((s.a, s.b), (point(e[0]), point(e[1])));
     }

@@ -161,7 +161,7 @@ fn slack_ligament_never_pushes_and_its_kelvin_part_recovers_in_a_run() {
         let v = &state.elements[0].values;
         let (force, kelvin) = (v[3], v[4]);
         // The load on the anchor is along +x (a pull) or nothing.
-        let loads = s.families()[0].loads(0);
+        let loads = s.families()[0].end_loads(0);
         assert!(force >= 0.0 && loads.force[0].x >= 0.0, "pushes: {force}");
         if force == 0.0 {
             slack_steps += 1;

@@ -17,7 +17,7 @@ use super::family::{
     Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, for_each_element,
 };
 use super::relative_motion::{Reference, RelativeMotion};
-use crate::model::{Model, NodeRef};
+use crate::model::{Model, NodeRef, Vec3};
 use nalgebra::{Matrix6, Vector6};
 
 #[derive(Debug, Clone, PartialEq)]
@@ -118,8 +118,8 @@ impl ElementFamily for CoupledSpringFamily {
         self.elements[i].id
     }
 
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.elements[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.elements[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -138,8 +138,8 @@ impl ElementFamily for CoupledSpringFamily {
         })
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
-        self.outs[i].loads
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
+        self.outs[i].loads.at(p)
     }
 
     fn energy(&self) -> f64 {
@@ -157,10 +157,10 @@ impl ElementFamily for CoupledSpringFamily {
         out[12] = o.energy;
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
         let e = &self.elements[i];
         let rm = Self::motion(e, k);
         let g = e.stiffness * rm.q + e.damping * rm.rate;
-        rm.tangent(&e.stiffness, &e.damping, &g)
+        rm.tangent(&e.stiffness, &e.damping, &g).write_into(t);
     }
 }

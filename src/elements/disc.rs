@@ -18,7 +18,7 @@ use super::family::{
     Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, for_each_element,
 };
 use super::relative_motion::{Reference, RelativeMotion};
-use crate::model::{Model, NodeRef};
+use crate::model::{Model, NodeRef, Vec3};
 use nalgebra::{Matrix6, Vector6};
 
 #[derive(Debug, Clone, PartialEq)]
@@ -122,8 +122,8 @@ impl ElementFamily for DiscFamily {
         self.elements[i].id
     }
 
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.elements[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.elements[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -152,8 +152,8 @@ impl ElementFamily for DiscFamily {
         })
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
-        self.outs[i].loads
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
+        self.outs[i].loads.at(p)
     }
 
     fn energy(&self) -> f64 {
@@ -195,7 +195,7 @@ impl ElementFamily for DiscFamily {
         out[12] = o.energy;
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
         let e = &self.elements[i];
         let rm = Self::motion(e, k);
         let q: [f64; 6] = rm.q.into();
@@ -207,5 +207,6 @@ impl ElementFamily for DiscFamily {
             &Matrix6::from_diagonal(&Vector6::from(damping)),
             &g,
         )
+        .write_into(t);
     }
 }

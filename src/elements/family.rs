@@ -4,14 +4,18 @@
 //! damping (for the time-step estimate now, and for implicit, static and modal
 //! solutions later).
 //!
-//! An element joins two points (primary or secondary nodes). Each end has the point's
-//! position and velocity and its body's rotation and angular velocity; the element
-//! returns a force and a moment on each end, in global axes. The solver adds them to the
-//! points and from there to the bodies (`f` and `(p - x) x f + m`), in element order on
-//! one thread, so the sums do not depend on the number of threads.
+//! An element joins two or more points (primary or secondary nodes; at most
+//! `MAX_POINTS`). Each point has its position and velocity and its body's rotation and
+//! angular velocity; the element returns a force and a moment at each point, in global
+//! axes. The solver adds them to the points and from there to the bodies (`f` and
+//! `(p - x) x f + m`), in element order on one thread, so the sums do not depend on the
+//! number of threads.
 
 use crate::model::{Curve, Mat3, Vec3};
-use nalgebra::SMatrix;
+use nalgebra::{DMatrix, DVector, SMatrix};
+
+/// Most points one element may join (a hexahedron's eight).
+pub const MAX_POINTS: usize = 8;
 use rayon::prelude::*;
 
 /// The state the elements see in one evaluation.
@@ -56,7 +60,7 @@ impl Kinematics<'_> {
     }
 }
 
-/// Force and moment that an element applies to each of its ends (global axes).
+/// Force and moment that a two-point element applies to each of its ends (global axes).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct EndLoads {
     pub force: [Vec3; 2],
@@ -64,6 +68,11 @@ pub struct EndLoads {
 }
 
 impl EndLoads {
+    /// Force and moment at end `p`.
+    pub fn at(&self, p: usize) -> (Vec3, Vec3) {
+        (self.force[p], self.moment[p])
+    }
+
     /// The loads as a 12-vector [f1, m1, f2, m2] (the order of `Tangent`).
     pub fn to_vector(&self) -> SMatrix<f64, 12, 1> {
         let mut v = SMatrix::<f64, 12, 1>::zeros();
@@ -77,14 +86,59 @@ impl EndLoads {
 
 pub type Matrix12 = SMatrix<f64, 12, 12>;
 
-/// Tangent of an element's end loads with respect to its ends' motion, in the order
-/// [x1, theta1, x2, theta2] (theta: a small rotation of the end's body in global axes,
-/// R -> exp(theta) R, with the point held) and loads [f1, m1, f2, m2]:
-/// `stiffness` = -d(loads)/d(x, theta), `damping` = -d(loads)/d(v, omega).
-#[derive(Debug, Clone, Copy, PartialEq)]
+/// Tangent of an element's point loads with respect to its points' motion, in the order
+/// [x1, theta1, x2, theta2, ...] (theta: a small rotation of the point's body in global
+/// axes, R -> exp(theta) R, with the point held) and loads [f1, m1, f2, m2, ...]:
+/// `stiffness` = -d(loads)/d(x, theta), `damping` = -d(loads)/d(v, omega). Both are
+/// 6n x 6n for an element of n points.
+#[derive(Debug, Clone, PartialEq)]
 pub struct Tangent {
+    pub stiffness: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+}
+
+impl Tangent {
+    /// A zero tangent for an element of `points` points (the buffer `tangent_into` fills).
+    pub fn zeros(points: usize) -> Self {
+        Tangent {
+            stiffness: DMatrix::zeros(6 * points, 6 * points),
+            damping: DMatrix::zeros(6 * points, 6 * points),
+        }
+    }
+
+    /// Number of points the tangent is over.
+    pub fn points(&self) -> usize {
+        self.stiffness.nrows() / 6
+    }
+
+    /// Replaces both matrices by their symmetric parts, in place.
+    pub fn symmetrise(&mut self) {
+        for m in [&mut self.stiffness, &mut self.damping] {
+            let n = m.nrows();
+            for r in 0..n {
+                for c in r + 1..n {
+                    let mean = 0.5 * (m[(r, c)] + m[(c, r)]);
+                    m[(r, c)] = mean;
+                    m[(c, r)] = mean;
+                }
+            }
+        }
+    }
+}
+
+/// The tangent of a two-point element as fixed-size matrices (the order of `Tangent`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndTangent {
     pub stiffness: Matrix12,
     pub damping: Matrix12,
+}
+
+impl EndTangent {
+    /// Copies into a `Tangent::zeros(2)` buffer without allocating.
+    pub fn write_into(&self, t: &mut Tangent) {
+        t.stiffness.copy_from(&self.stiffness);
+        t.damping.copy_from(&self.damping);
+    }
 }
 
 /// What an output channel measures, for the unit in its header (the writers label it
@@ -125,23 +179,43 @@ pub trait ElementFamily: Send + Sync {
     }
     /// User id of element i.
     fn id(&self, i: usize) -> u32;
-    /// The two points of element i (indices of the solver's point set).
-    fn points(&self, i: usize) -> [usize; 2];
+    /// The points of element i (indices of the solver's point set), 2 to `MAX_POINTS`.
+    fn points(&self, i: usize) -> &[usize];
     /// Evaluates every element at `k` from the last committed internal state, keeping
     /// the loads, the outputs and a trial internal state. Returns the power dissipated by
     /// the family's dampers (>= 0).
     fn evaluate(&mut self, k: &Kinematics) -> f64;
-    /// Element i's end loads from the last evaluation.
-    fn loads(&self, i: usize) -> EndLoads;
+    /// The force and couple element i applies at its p-th point, from the last evaluation.
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3);
+    /// Element i's loads as [f1, m1, f2, m2, ...] (allocates: for checks and tests).
+    fn load_vector(&self, i: usize) -> DVector<f64> {
+        let n = self.points(i).len();
+        let mut v = DVector::zeros(6 * n);
+        for p in 0..n {
+            let (f, m) = self.point_loads(i, p);
+            v.fixed_rows_mut::<3>(6 * p).copy_from(&f);
+            v.fixed_rows_mut::<3>(6 * p + 3).copy_from(&m);
+        }
+        v
+    }
+    /// The loads of a two-point element i as `EndLoads`.
+    fn end_loads(&self, i: usize) -> EndLoads {
+        let (f0, m0) = self.point_loads(i, 0);
+        let (f1, m1) = self.point_loads(i, 1);
+        EndLoads {
+            force: [f0, f1],
+            moment: [m0, m1],
+        }
+    }
     /// Adds every element's loads to its points' forces and couples, in element order.
-    /// (A provided method is compiled for each family, so `loads` and `points` are
-    /// static calls here, not two virtual calls per element.)
+    /// (A provided method is compiled for each family, so `point_loads` and `points` are
+    /// static calls here, not virtual calls per element.)
     fn scatter(&self, force: &mut [Vec3], couple: &mut [Vec3]) {
         for i in 0..self.len() {
-            let loads = self.loads(i);
-            for (end, &p) in self.points(i).iter().enumerate() {
-                force[p] += loads.force[end];
-                couple[p] += loads.moment[end];
+            for (p, &q) in self.points(i).iter().enumerate() {
+                let (f, m) = self.point_loads(i, p);
+                force[q] += f;
+                couple[q] += m;
             }
         }
     }
@@ -172,9 +246,17 @@ pub trait ElementFamily: Send + Sync {
     fn channels(&self) -> &'static [Channel];
     /// Element i's channel values from the last evaluation, in `channels` order.
     fn output(&self, i: usize, out: &mut [f64]);
-    /// The tangent of element i's loads as `evaluate` computes them at `k` (so with
-    /// k.dt = 0 at the committed internal state). Checked against finite differences.
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent;
+    /// Writes the tangent of element i's loads, as `evaluate` computes them at `k` (so with
+    /// k.dt = 0 at the committed internal state), into `t`, sized by the caller with
+    /// `Tangent::zeros(points)`. Allocates nothing: the time loop's re-estimates of the
+    /// critical step call it. Checked against finite differences.
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent);
+    /// Element i's tangent in a new buffer (allocates: for checks and tests).
+    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+        let mut t = Tangent::zeros(self.points(i).len());
+        self.tangent_into(i, k, &mut t);
+        t
+    }
 }
 
 /// Runs `f(i, element, out)` over a family's elements and their output slots, on
@@ -249,7 +331,7 @@ pub fn axial_loads(f: f64, u: &Vec3) -> EndLoads {
 /// state), dF/dL = `k`, dF/dL' = `c`, `dv` = v2 - v1. On positions: k u u^T, the
 /// geometric stiffness f/L (I - u u^T), and c u ((I - u u^T) dv)^T / L, because the rate
 /// L' = u . dv turns with u. On velocities: c u u^T.
-pub fn axial_tangent(f: f64, k: f64, c: f64, length: f64, u: &Vec3, dv: &Vec3) -> Tangent {
+pub fn axial_tangent(f: f64, k: f64, c: f64, length: f64, u: &Vec3, dv: &Vec3) -> EndTangent {
     let uu = u * u.transpose();
     let p = Mat3::identity() - uu;
     let geometric = if length > 0.0 {
@@ -280,7 +362,7 @@ pub fn axial_tangent(f: f64, k: f64, c: f64, length: f64, u: &Vec3, dv: &Vec3) -
                 .copy_from(&(s * c_block));
         }
     }
-    Tangent { stiffness, damping }
+    EndTangent { stiffness, damping }
 }
 
 /// Owned kinematics, for building element states by hand (tests, finite-difference
@@ -334,25 +416,24 @@ pub fn rotation_of(theta: &Vec3) -> Mat3 {
     nalgebra::Rotation3::new(*theta).into_inner()
 }
 
-/// Central finite differences of element i's loads with respect to its ends' motion,
-/// in the convention of `Tangent` (rotations R -> exp(theta) R of the end's body, the
-/// point held), step `eps`. Both ends must be on different bodies. Re-evaluates the
-/// whole family (its committed state is untouched).
+/// Central finite differences of element i's loads with respect to its points' motion,
+/// in the convention of `Tangent` (rotations R -> exp(theta) R of the point's body, the
+/// point held), step `eps`. The element's points must be on different bodies.
+/// Re-evaluates the whole family (its committed state is untouched).
 pub fn numerical_tangent(
     family: &mut dyn ElementFamily,
     i: usize,
     k: &KinematicsBuffers,
     eps: f64,
 ) -> Tangent {
-    let points = family.points(i);
-    let mut stiffness = Matrix12::zeros();
-    let mut damping = Matrix12::zeros();
+    let points = family.points(i).to_vec();
+    let mut t = Tangent::zeros(points.len());
     let mut work = k.clone();
     for (e, &p) in points.iter().enumerate() {
         let b = k.point_body[p] as usize;
         for d in 0..6 {
             for velocity in [false, true] {
-                let mut loads = [SMatrix::<f64, 12, 1>::zeros(); 2];
+                let mut loads = [DVector::zeros(0), DVector::zeros(0)];
                 for (s, sign) in [1.0, -1.0].iter().enumerate() {
                     work.clone_from(k);
                     let h = sign * eps;
@@ -367,18 +448,18 @@ pub fn numerical_tangent(
                         (true, false) => work.omega[b][d - 3] += h,
                     }
                     family.evaluate(&work.view());
-                    loads[s] = family.loads(i).to_vector();
+                    loads[s] = family.load_vector(i);
                 }
-                let column = -(loads[0] - loads[1]) / (2.0 * eps);
+                let column = -(&loads[0] - &loads[1]) / (2.0 * eps);
                 let target = if velocity {
-                    &mut damping
+                    &mut t.damping
                 } else {
-                    &mut stiffness
+                    &mut t.stiffness
                 };
                 target.set_column(6 * e + d, &column);
             }
         }
     }
     family.evaluate(&k.view());
-    Tangent { stiffness, damping }
+    t
 }

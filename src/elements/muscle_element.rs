@@ -15,8 +15,8 @@
 //! family's `actuator_work`, which the solver's balance counts as external work.
 
 use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, axial, axial_loads,
-    axial_tangent, channel, for_each_element,
+    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
+    channel, for_each_element,
 };
 use super::muscle::{LinearMuscle, MuscleState, MuscleUpdate};
 use crate::model::{Curve, Model, NodeRef, TimeFunction, Vec3};
@@ -140,8 +140,8 @@ impl ElementFamily for MuscleFamily {
     fn id(&self, i: usize) -> u32 {
         self.elements[i].id
     }
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.elements[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.elements[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -153,9 +153,9 @@ impl ElementFamily for MuscleFamily {
         power
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
         let o = &self.out[i];
-        axial_loads(o.update.tension, &o.u)
+        axial_loads(o.update.tension, &o.u).at(p)
     }
 
     fn commit(&mut self) {
@@ -192,7 +192,7 @@ impl ElementFamily for MuscleFamily {
         ]);
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
         let m = &self.elements[i];
         let mut o = MuscleOut::default();
         evaluate_muscle(k, m, &self.committed[i], &mut o);
@@ -202,6 +202,6 @@ impl ElementFamily for MuscleFamily {
             m.law.tangent(k.dt)
         };
         let dv = k.vel[m.points[1]] - k.vel[m.points[0]];
-        axial_tangent(o.update.tension, stiffness, damping, o.length, &o.u, &dv)
+        axial_tangent(o.update.tension, stiffness, damping, o.length, &o.u, &dv).write_into(t);
     }
 }

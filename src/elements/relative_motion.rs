@@ -34,7 +34,7 @@
 //! C's unit quaternion. The tangent forms J^-1 as a matrix.
 
 use super::beam::atan_ratio;
-use super::family::{End, EndLoads, Kinematics, Matrix12, Tangent};
+use super::family::{End, EndLoads, EndTangent, Kinematics, Matrix12};
 use crate::model::{Mat3, Vec3};
 use crate::solver::kernels::{cross, mul, mul_transpose};
 use nalgebra::{Matrix6, Rotation3, UnitQuaternion, Vector6};
@@ -309,7 +309,7 @@ impl RelativeMotion {
         dg_dq: &Matrix6<f64>,
         dg_drate: &Matrix6<f64>,
         g: &Vector6<f64>,
-    ) -> Tangent {
+    ) -> EndTangent {
         let et = self.axes.transpose();
         let psi = self.psi();
         let p = jl_inv(&psi);
@@ -357,7 +357,7 @@ impl RelativeMotion {
         add(6, 3, -sf);
         add(9, 3, -sm - em);
         add(9, 9, em);
-        Tangent { stiffness, damping }
+        EndTangent { stiffness, damping }
     }
 }
 

@@ -11,8 +11,8 @@
 //! c r1'^2 with c r1' = f - k1 r1.
 
 use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, axial, axial_loads,
-    axial_tangent, channel, for_each_element,
+    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
+    channel, for_each_element,
 };
 use super::three_parameter::{ThreeParameterSolid, ThreeParameterState};
 use crate::model::{Model, NodeRef, Vec3};
@@ -124,8 +124,8 @@ impl ElementFamily for ViscoelasticLinkFamily {
     fn id(&self, i: usize) -> u32 {
         self.links[i].id
     }
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.links[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.links[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -138,9 +138,9 @@ impl ElementFamily for ViscoelasticLinkFamily {
         power
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
         let o = &self.out[i];
-        axial_loads(o.force, &o.u)
+        axial_loads(o.force, &o.u).at(p)
     }
 
     fn commit(&mut self) {
@@ -170,7 +170,7 @@ impl ElementFamily for ViscoelasticLinkFamily {
         ]);
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
         let link = &self.links[i];
         let mut o = LinkOut::default();
         evaluate_link(k, link, &self.committed[i], &mut o);
@@ -178,6 +178,6 @@ impl ElementFamily for ViscoelasticLinkFamily {
         // linear over the step), so there is no damping term.
         let stiffness = link.solid.stiffness(&self.committed[i], o.elongation, k.dt);
         let dv = k.vel[link.points[1]] - k.vel[link.points[0]];
-        axial_tangent(o.force, stiffness, 0.0, o.length, &o.u, &dv)
+        axial_tangent(o.force, stiffness, 0.0, o.length, &o.u, &dv).write_into(t);
     }
 }

@@ -3,8 +3,8 @@
 //! reader.
 //!
 //! Version 2 adds to version 1 the body and node velocities in every frame and the
-//! element families beyond springs: each element with its two ends in the header and
-//! all its output channels in every frame. The reader reads both versions.
+//! element families beyond springs: each element with its points (two or more) in the
+//! header and all its output channels in every frame. The reader reads both versions.
 //!
 //! Numbers are written with `{:e}` (shortest round-trip exponent form), so a value
 //! read back with [`read_plot_file`] equals the value written, bit for bit.
@@ -33,7 +33,7 @@ pub const READABLE_VERSIONS: [u32; 2] = [1, 2];
 
 /// The element families beyond springs as the plot file names them: family name (as in
 /// the deck and `FamilyLayout::name`) and channel prefix, in the solver's order.
-pub const FAMILIES: [(&str, &str); 5] = [
+pub const FAMILIES: &[(&str, &str)] = &[
     ("beam", "BM"),
     ("spring6", "CS"),
     ("disc", "DS"),
@@ -70,11 +70,11 @@ pub struct PlotSpring {
     pub ends: [PlotEnd; 2],
 }
 
-/// One element of a family beyond springs.
+/// One element of a family beyond springs: its points in element order (two or more).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotElement {
     pub id: u32,
-    pub ends: [PlotEnd; 2],
+    pub ends: Vec<PlotEnd>,
 }
 
 /// One output channel of a family, as in elements.csv.
@@ -268,17 +268,23 @@ fn end_label(model: &Model, node: NodeRef) -> String {
 }
 
 /// The model's elements of each family of `FAMILIES`: (id, ends).
-fn model_elements(model: &Model) -> [Vec<(u32, [NodeRef; 2])>; 5] {
-    let e = &model.elements;
-    [
-        e.beams.iter().map(|x| (x.id, x.nodes)).collect(),
-        e.coupled_springs.iter().map(|x| (x.id, x.nodes)).collect(),
-        e.discs.iter().map(|x| (x.id, x.nodes)).collect(),
-        e.viscoelastic_links
+fn model_elements(model: &Model) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
+    fn listed<T>(elements: &[T], f: impl Fn(&T) -> (u32, &[NodeRef])) -> Vec<(u32, Vec<NodeRef>)> {
+        elements
             .iter()
-            .map(|x| (x.id, x.nodes))
-            .collect(),
-        e.muscles.iter().map(|x| (x.id, x.nodes)).collect(),
+            .map(|x| {
+                let (id, nodes) = f(x);
+                (id, nodes.to_vec())
+            })
+            .collect()
+    }
+    let e = &model.elements;
+    vec![
+        listed(&e.beams, |x| (x.id, &x.nodes)),
+        listed(&e.coupled_springs, |x| (x.id, &x.nodes)),
+        listed(&e.discs, |x| (x.id, &x.nodes)),
+        listed(&e.viscoelastic_links, |x| (x.id, &x.nodes)),
+        listed(&e.muscles, |x| (x.id, &x.nodes)),
     ]
 }
 
@@ -377,9 +383,11 @@ impl<W: Write> PlotWriter<W> {
                 writeln!(w, "channel {} {}", c.name, quantity_word(c.quantity))?;
             }
             for (id, nodes) in elements {
-                let a = end_label(model, nodes[0]);
-                let b = end_label(model, nodes[1]);
-                writeln!(w, "element {id} {a} {b}")?;
+                write!(w, "element {id}")?;
+                for &n in nodes {
+                    write!(w, " {}", end_label(model, n))?;
+                }
+                writeln!(w)?;
             }
         }
         writeln!(w, "plots {}", model.plots.len())?;

@@ -30,6 +30,8 @@ pub const KIND_FAMILY: i32 = 10;
 const VTK_VERTEX: u8 = 1;
 const VTK_LINE: u8 = 3;
 const VTK_POLY_LINE: u8 = 4;
+const VTK_POLYGON: u8 = 7;
+const VTK_HEXAHEDRON: u8 = 12;
 
 /// Writes `<dir>/<stem>.pvd` and `<dir>/<stem>_<frame>.vtu` for every frame; returns
 /// the path of the .pvd file.
@@ -120,8 +122,13 @@ pub fn vtu(plot: &PlotFile, frame: &PlotFrame, outlines: &Outlines) -> String {
         let main = fam.main_force();
         for (i, e) in fam.elements.iter().enumerate() {
             cells.push(Cell {
-                points: vec![point_of(e.ends[0]), point_of(e.ends[1])],
-                vtk: VTK_LINE,
+                points: e.ends.iter().map(|&p| point_of(p)).collect(),
+                vtk: match e.ends.len() {
+                    2 => VTK_LINE,
+                    // The hexahedron's point order is VTK's.
+                    8 => VTK_HEXAHEDRON,
+                    _ => VTK_POLYGON,
+                },
                 kind: KIND_FAMILY + f as i32,
                 id: e.id,
                 force: main.map_or(0.0, |c| frame.element(fam, f, i)[c]),

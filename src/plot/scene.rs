@@ -182,12 +182,14 @@ fn build(
                 (Some(fr), Some(c)) => fr.element(fam, f, i)[c],
                 _ => f64::NAN,
             };
-            segments.push(Segment {
-                a: at(e.ends[0]),
-                b: at(e.ends[1]),
-                kind: LineKind::Element(kind),
-                force,
-            });
+            for (a, b) in element_edges(e.ends.len()) {
+                segments.push(Segment {
+                    a: at(e.ends[a]),
+                    b: at(e.ends[b]),
+                    kind: LineKind::Element(kind),
+                    force,
+                });
+            }
         }
     }
     let mut lines = Vec::new();
@@ -203,5 +205,35 @@ fn build(
         nodes,
         segments,
         outlines: lines,
+    }
+}
+
+/// The edges drawn for an element of `n` points: the line of a two-point element, the
+/// twelve edges of an eight-point hexahedron (points 1-4 one face, 5-8 the other, in
+/// order), otherwise the closed polygon through the points in order.
+pub fn element_edges(n: usize) -> Vec<(usize, usize)> {
+    match n {
+        2 => vec![(0, 1)],
+        8 => (0..4)
+            .flat_map(|i| [(i, (i + 1) % 4), (4 + i, 4 + (i + 1) % 4), (i, i + 4)])
+            .collect(),
+        _ => (0..n).map(|i| (i, (i + 1) % n)).collect(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::element_edges;
+
+    #[test]
+    fn element_edges_of_a_line_a_hexahedron_and_a_polygon() {
+        assert_eq!(element_edges(2), vec![(0, 1)]);
+        let hex = element_edges(8);
+        assert_eq!(hex.len(), 12);
+        // Every point of a hexahedron is on three edges.
+        for p in 0..8 {
+            assert_eq!(hex.iter().filter(|(a, b)| *a == p || *b == p).count(), 3);
+        }
+        assert_eq!(element_edges(3), vec![(0, 1), (1, 2), (2, 0)]);
     }
 }

@@ -15,13 +15,13 @@
 //! deformed geometry (large rotations change arms and directions), warm-started from the
 //! last mode shapes and without allocating.
 
-use crate::elements::family::{ElementFamily, Kinematics, KinematicsBuffers, Matrix12};
+use crate::elements::family::{ElementFamily, Kinematics, KinematicsBuffers, MAX_POINTS, Tangent};
 use crate::elements::spring::SpringGroup;
 use crate::model::{Mat3, Model, Vec3};
 use crate::solver::dof::dof_modes;
 use crate::solver::points::PointSet;
 use crate::state::TimeStepEstimate;
-use nalgebra::Matrix2;
+use nalgebra::{DMatrix, Matrix2, Vector6};
 
 /// Steps between re-estimates of the critical step during a run.
 pub const RECHECK_EVERY: u64 = 100;
@@ -105,12 +105,11 @@ pub struct Linearisation {
     stiff: Vec<f64>,
     damp: Vec<f64>,
     /// Element families beyond springs: each element's points and its tangent in the
-    /// points' motion (symmetric part), refreshed by `update_families`.
-    family_points: Vec<[u32; 2]>,
+    /// points' motion (symmetric parts), refreshed by `update_families`.
+    family_points: Vec<Vec<u32>>,
     /// Family name and user id of each of those elements (for the limiting element).
     family_ids: Vec<(&'static str, u32)>,
-    family_k: Vec<Matrix12>,
-    family_c: Vec<Matrix12>,
+    family_t: Vec<Tangent>,
     shape_k: Vec<f64>,
     shape_c: Vec<f64>,
     y: Vec<f64>,
@@ -154,8 +153,7 @@ impl Linearisation {
             damp: springs.params.iter().map(|p| p.damping).collect(),
             family_points: vec![],
             family_ids: vec![],
-            family_k: vec![],
-            family_c: vec![],
+            family_t: vec![],
             shape_k: start.clone(),
             shape_c: start,
             y: vec![0.0; n],
@@ -171,13 +169,13 @@ impl Linearisation {
         let k = initial_kinematics(model, &points);
         for f in &families {
             for i in 0..f.len() {
-                lin.family_points.push(f.points(i).map(|p| p as u32));
+                let points = f.points(i);
+                lin.family_points
+                    .push(points.iter().map(|&p| p as u32).collect());
                 lin.family_ids.push((f.name(), f.id(i)));
+                lin.family_t.push(Tangent::zeros(points.len()));
             }
         }
-        let n = lin.family_points.len();
-        lin.family_k = vec![Matrix12::zeros(); n];
-        lin.family_c = vec![Matrix12::zeros(); n];
         lin.update_families(&families, &k.view());
         lin
     }
@@ -188,23 +186,23 @@ impl Linearisation {
         let mut e = 0;
         for f in families {
             for i in 0..f.len() {
-                let t = f.tangent(i, k);
-                self.family_k[e] = 0.5 * (t.stiffness + t.stiffness.transpose());
-                self.family_c[e] = 0.5 * (t.damping + t.damping.transpose());
+                let t = &mut self.family_t[e];
+                f.tangent_into(i, k, t);
+                t.symmetrise();
                 e += 1;
             }
         }
     }
 
-    /// The motion of a family element's ends [dx1, dtheta1, dx2, dtheta2] from the body
-    /// degrees of freedom `x` (a point moves with its body: dx_p = dx_b + dtheta_b x arm).
-    fn end_motion(&self, e: usize, x: &[f64]) -> nalgebra::SVector<f64, 12> {
-        let mut u = nalgebra::SVector::<f64, 12>::zeros();
-        for (end, &p) in self.family_points[e].iter().enumerate() {
+    /// The motion [dx, dtheta] of a family element's points from the body degrees of
+    /// freedom `x` (a point moves with its body: dx_p = dx_b + dtheta_b x arm).
+    fn point_motion(&self, e: usize, x: &[f64]) -> [Vector6<f64>; MAX_POINTS] {
+        let mut u = [Vector6::zeros(); MAX_POINTS];
+        for (a, &p) in self.family_points[e].iter().enumerate() {
             let (t, r) = Self::dofs(x, self.point_body[p as usize] as usize);
             let dx = t + r.cross(&self.arm[p as usize]);
-            u.fixed_rows_mut::<3>(6 * end).copy_from(&dx);
-            u.fixed_rows_mut::<3>(6 * end + 3).copy_from(&r);
+            u[a].fixed_rows_mut::<3>(0).copy_from(&dx);
+            u[a].fixed_rows_mut::<3>(3).copy_from(&r);
         }
         u
     }
@@ -252,19 +250,20 @@ impl Linearisation {
     fn apply(&self, x: &[f64], coeff: &[f64], stiffness: bool, f: &mut [f64]) -> f64 {
         f.fill(0.0);
         let mut quad = 0.0;
-        let tangents = if stiffness {
-            &self.family_k
-        } else {
-            &self.family_c
-        };
-        for (e, t) in tangents.iter().enumerate() {
-            let u = self.end_motion(e, x);
-            let fe = t * u;
-            quad += u.dot(&fe);
-            for (end, &p) in self.family_points[e].iter().enumerate() {
+        for (e, t) in self.family_t.iter().enumerate() {
+            let matrix = if stiffness { &t.stiffness } else { &t.damping };
+            let u = self.point_motion(e, x);
+            let points = &self.family_points[e];
+            for (a, &p) in points.iter().enumerate() {
+                // The load at point a: the sum of the 6x6 blocks times the points' motions.
+                let mut fa = Vector6::zeros();
+                for (c, uc) in u.iter().enumerate().take(points.len()) {
+                    fa += matrix.fixed_view::<6, 6>(6 * a, 6 * c) * uc;
+                }
+                quad += u[a].dot(&fa);
                 let b = self.point_body[p as usize] as usize;
-                let fp = Vec3::new(fe[6 * end], fe[6 * end + 1], fe[6 * end + 2]);
-                let mp = Vec3::new(fe[6 * end + 3], fe[6 * end + 4], fe[6 * end + 5]);
+                let fp = fa.fixed_rows::<3>(0).into_owned();
+                let mp = fa.fixed_rows::<3>(3).into_owned();
                 let m = self.arm[p as usize].cross(&fp) + mp;
                 for d in 0..3 {
                     f[6 * b + d] += fp[d];
@@ -339,12 +338,14 @@ impl Linearisation {
         // (on a warm start, one extra power step from the converged shape).
         self.apply_minv(&shape, &mut y);
         let mut lambda = 0.0;
-        let tangents = if stiffness {
-            &self.family_k
-        } else {
-            &self.family_c
-        };
-        let any = coeff.iter().any(|&c| c != 0.0) || tangents.iter().any(|t| t.amax() > 0.0);
+        let any = coeff.iter().any(|&c| c != 0.0)
+            || self.family_t.iter().any(|t| {
+                if stiffness {
+                    t.stiffness.amax() > 0.0
+                } else {
+                    t.damping.amax() > 0.0
+                }
+            });
         if any && !shape.is_empty() {
             shape.copy_from_slice(&y);
             for _ in 0..iterations {
@@ -434,37 +435,55 @@ fn sqrt_psd(m: &Mat3) -> Mat3 {
     eig.eigenvectors * Mat3::from_diagonal(&root) * eig.eigenvectors.transpose()
 }
 
-/// Step of family element e alone between its two bodies: the highest mode of
-/// M^-1/2 K M^-1/2 of the two bodies' twelve degrees of freedom (constrained ones
-/// removed), with that mode's damping ratio. Infinite when both ends share a body.
+/// Step of family element e alone between its bodies: the highest mode of
+/// M^-1/2 B^T K B M^-1/2 over the six degrees of freedom of each distinct body the
+/// element's points ride on (constrained ones removed), with that mode's damping ratio.
+/// Infinite when all its points share one body. (Allocates: it runs before the time loop.)
 fn family_element_step(lin: &Linearisation, e: usize) -> f64 {
-    let ends = lin.family_points[e];
-    let bodies = ends.map(|p| lin.point_body[p as usize] as usize);
-    if bodies[0] == bodies[1] {
+    let points = &lin.family_points[e];
+    let mut bodies: Vec<usize> = Vec::with_capacity(points.len());
+    for &p in points {
+        let b = lin.point_body[p as usize] as usize;
+        if !bodies.contains(&b) {
+            bodies.push(b);
+        }
+    }
+    if bodies.len() < 2 {
         return f64::INFINITY;
     }
-    // B maps the bodies' motion [t1, r1, t2, r2] to the ends' [dx1, dtheta1, dx2, dtheta2].
-    let mut b_map = Matrix12::identity();
-    let mut m_half = Matrix12::zeros();
-    for (end, &p) in ends.iter().enumerate() {
+    let (np, nb) = (points.len(), bodies.len());
+    // B maps the bodies' motion [t, r] to the points' [dx, dtheta]: dx = t - arm x r.
+    let mut b_map = DMatrix::<f64>::zeros(6 * np, 6 * nb);
+    for (a, &p) in points.iter().enumerate() {
         let arm = lin.arm[p as usize];
-        // dx = t + r x arm = t - arm x r.
+        let j = bodies
+            .iter()
+            .position(|&b| b == lin.point_body[p as usize] as usize)
+            .expect("every point's body is listed");
+        for d in 0..3 {
+            b_map[(6 * a + d, 6 * j + d)] = 1.0;
+            b_map[(6 * a + 3 + d, 6 * j + 3 + d)] = 1.0;
+        }
         b_map
-            .fixed_view_mut::<3, 3>(6 * end, 6 * end + 3)
+            .view_mut((6 * a, 6 * j + 3), (3, 3))
             .copy_from(&(-arm.cross_matrix()));
-        let b = bodies[end];
+    }
+    let mut m_half = DMatrix::<f64>::zeros(6 * nb, 6 * nb);
+    for (j, &b) in bodies.iter().enumerate() {
         for d in 0..3 {
             if lin.trans_free[b][d] && lin.mass[b] > 0.0 {
-                m_half[(6 * end + d, 6 * end + d)] = 1.0 / lin.mass[b].sqrt();
+                m_half[(6 * j + d, 6 * j + d)] = 1.0 / lin.mass[b].sqrt();
             }
         }
         m_half
-            .fixed_view_mut::<3, 3>(6 * end + 3, 6 * end + 3)
+            .view_mut((6 * j + 3, 6 * j + 3), (3, 3))
             .copy_from(&sqrt_psd(&lin.inv_inertia[b]));
     }
-    let k = m_half * b_map.transpose() * lin.family_k[e] * b_map * m_half;
-    let c = m_half * b_map.transpose() * lin.family_c[e] * b_map * m_half;
-    let eig = nalgebra::SymmetricEigen::new(0.5 * (k + k.transpose()));
+    let t = &lin.family_t[e];
+    let map = &b_map * &m_half;
+    let k = map.transpose() * &t.stiffness * &map;
+    let c = map.transpose() * &t.damping * &map;
+    let eig = nalgebra::SymmetricEigen::new(0.5 * (&k + k.transpose()));
     let (top, lambda) =
         eig.eigenvalues.iter().enumerate().fold(
             (0, 0.0),

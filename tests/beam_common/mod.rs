@@ -74,7 +74,7 @@ pub fn solve_cantilever(
 ) -> usize {
     for iteration in 1..=50 {
         family.evaluate(&k.view());
-        let loads = family.loads(0);
+        let loads = family.end_loads(0);
         let mut residual = Vector6::zeros();
         residual.fixed_rows_mut::<3>(0).copy_from(&(loads.force[1]));
         residual

@@ -54,7 +54,7 @@ pub fn plot_file() -> PlotFile {
         ],
         elements: vec![PlotElement {
             id: 41,
-            ends: [PlotEnd::Body(1), PlotEnd::Body(2)],
+            ends: vec![PlotEnd::Body(1), PlotEnd::Body(2)],
         }],
     };
     PlotFile {

@@ -108,19 +108,27 @@ pub fn point_of(n: NodeRef) -> usize {
 /// Largest entry-by-entry error of `a` against `reference`, each entry measured against
 /// the geometric mean of its row's and column's largest entries of `reference` (the
 /// blocks of a tangent differ by orders of magnitude in their units).
-pub fn normalised_error<const N: usize>(
-    a: &nalgebra::SMatrix<f64, N, N>,
-    reference: &nalgebra::SMatrix<f64, N, N>,
-) -> f64 {
-    let row: Vec<f64> = (0..N)
+pub fn normalised_error<R, C, S1, S2>(
+    a: &nalgebra::Matrix<f64, R, C, S1>,
+    reference: &nalgebra::Matrix<f64, R, C, S2>,
+) -> f64
+where
+    R: nalgebra::Dim,
+    C: nalgebra::Dim,
+    S1: nalgebra::storage::Storage<f64, R, C>,
+    S2: nalgebra::storage::Storage<f64, R, C>,
+{
+    let (nr, nc) = reference.shape();
+    assert_eq!(a.shape(), (nr, nc), "matrices of different shapes");
+    let row: Vec<f64> = (0..nr)
         .map(|i| reference.row(i).amax().max(f64::MIN_POSITIVE))
         .collect();
-    let col: Vec<f64> = (0..N)
+    let col: Vec<f64> = (0..nc)
         .map(|j| reference.column(j).amax().max(f64::MIN_POSITIVE))
         .collect();
     let mut worst = 0.0f64;
-    for i in 0..N {
-        for j in 0..N {
+    for i in 0..nr {
+        for j in 0..nc {
             let e = (a[(i, j)] - reference[(i, j)]).abs() / (row[i] * col[j]).sqrt();
             worst = worst.max(e);
         }

@@ -31,7 +31,8 @@ pub use deformation::{
 pub use section::{SparseStiffness, local_stiffness, shear_ratio};
 
 use super::family::{
-    Channel, ElementFamily, End, EndLoads, Kinematics, Quantity, Tangent, channel, for_each_element,
+    Channel, ElementFamily, End, EndLoads, EndTangent, Kinematics, Quantity, Tangent, channel,
+    for_each_element,
 };
 use crate::model::{Beam, Mat3, Model, NodeRef, SectionOrientation, Vec3};
 use dual::Dual;
@@ -169,7 +170,7 @@ impl BeamElement {
         power
     }
 
-    fn tangent(&self, k: &Kinematics) -> Tangent {
+    fn tangent(&self, k: &Kinematics) -> EndTangent {
         let ends = self.ends(k);
         let def = self.deformation(&ends);
         let g_rate = rates(&ends);
@@ -204,7 +205,7 @@ impl BeamElement {
             let mut column = stiffness.column_mut(col);
             column += geometric;
         }
-        Tangent {
+        EndTangent {
             stiffness,
             damping: material * self.beta,
         }
@@ -260,8 +261,8 @@ impl ElementFamily for BeamFamily {
         self.elements[i].id
     }
 
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.elements[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.elements[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -270,8 +271,8 @@ impl ElementFamily for BeamFamily {
         })
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
-        self.outs[i].loads
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
+        self.outs[i].loads.at(p)
     }
 
     fn energy(&self) -> f64 {
@@ -307,7 +308,7 @@ impl ElementFamily for BeamFamily {
         out[..values.len()].copy_from_slice(&values);
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
-        self.elements[i].tangent(k)
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
+        self.elements[i].tangent(k).write_into(t);
     }
 }

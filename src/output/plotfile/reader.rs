@@ -2,6 +2,7 @@
 //! expected).
 
 use super::*;
+use crate::elements::family::MAX_POINTS;
 use std::io::{BufRead, BufReader};
 
 /// Reads a plot file written by [`PlotWriter`].
@@ -398,17 +399,23 @@ impl<R: BufRead> Parser<R> {
                 let rest = self.expect(
                     "element",
                     &format!(
-                        "'element <id> <end> <end>' ({} of {ne} of family {name})",
+                        "'element <id> <end> <end> [<end> ...]' ({} of {ne} of family {name})",
                         e + 1
                     ),
                 )?;
-                let g = self.fields(&rest, "element", &["id", "end", "end"])?;
+                let g: Vec<&str> = rest.split_ascii_whitespace().collect();
+                if g.len() < 3 || g.len() > 1 + MAX_POINTS {
+                    return Err(self.err(format!(
+                        "expected an id and 2 to {MAX_POINTS} ends after 'element', found {} fields",
+                        g.len()
+                    )));
+                }
                 let id = self.integer(g[0], &format!("the {name} element id"))?;
                 let owner = format!("{name} element {id}");
-                let ends = [
-                    self.end(g[1], &owner, bodies, nodes)?,
-                    self.end(g[2], &owner, bodies, nodes)?,
-                ];
+                let ends = g[1..]
+                    .iter()
+                    .map(|s| self.end(s, &owner, bodies, nodes))
+                    .collect::<Result<Vec<_>, _>>()?;
                 elements.push(PlotElement { id, ends });
             }
             families.push(PlotFamily {
