@@ -4,6 +4,8 @@ pub mod central_difference;
 pub mod dof;
 pub mod ftz;
 pub mod kernels;
+pub mod linearised;
+pub mod modal;
 pub mod points;
 pub mod rotation;
 pub mod run;
