@@ -32,6 +32,7 @@ impl ModelBuilder {
                     gravity: Vec3::zeros(),
                     g_unit: 9.80665,
                     parallel_threshold: 4096,
+                    analysis: Default::default(),
                 },
                 bodies: vec![],
                 secondary_nodes: vec![],

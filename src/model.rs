@@ -80,6 +80,40 @@ pub struct Solution {
     pub g_unit: f64,
     /// Element count above which element loops run on several threads. Default 4096.
     pub parallel_threshold: usize,
+    /// What the run computes. Default: the explicit time integration.
+    pub analysis: Analysis,
+}
+
+/// The solution mode (*CONTROL card 3, MODE).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Analysis {
+    /// Explicit central-difference time integration from t = 0 to the end time.
+    #[default]
+    Explicit,
+    /// Natural frequencies and mode shapes about the initial configuration.
+    Modal(ModalRequest),
+}
+
+/// What a modal analysis reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModalRequest {
+    /// Number of modes listed, written and animated, lowest first. Default 10.
+    pub modes: usize,
+    /// Largest point displacement in a mode's plot file (length); `None`: a tenth of
+    /// the model's extent at t = 0.
+    pub amplitude: Option<f64>,
+    /// Frames per cycle of a mode's plot file. Default 24.
+    pub frames: usize,
+}
+
+impl Default for ModalRequest {
+    fn default() -> Self {
+        ModalRequest {
+            modes: 10,
+            amplitude: None,
+            frames: 24,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]

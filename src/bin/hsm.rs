@@ -136,6 +136,9 @@ fn stem(deck: &Path) -> String {
 fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> ExitCode {
     let stem = stem(deck);
     let dir = output.unwrap_or_else(|| PathBuf::from(format!("{stem}.out")));
+    if let hsm::model::Analysis::Modal(request) = model.solution.analysis {
+        return modal(deck, &dir, &stem, model, &request);
+    }
     let mut folder = match OutputFolder::create(&dir, &stem) {
         Ok(f) => f,
         Err(e) => {
@@ -177,6 +180,57 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
         Err(e) => {
             eprintln!(
                 "error: {e}\nresults written up to the failure are kept in {}",
+                dir.display()
+            );
+            ExitCode::from(1)
+        }
+    }
+}
+
+/// The modal analysis of a deck whose *CONTROL card 3 says MODAL.
+fn modal(
+    deck: &Path,
+    dir: &Path,
+    stem: &str,
+    model: &Model,
+    request: &hsm::model::ModalRequest,
+) -> ExitCode {
+    let started = Instant::now();
+    let result = match hsm::solver::modal::modal(model) {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("error: {}: modal analysis: {e}", deck.display());
+            return ExitCode::from(1);
+        }
+    };
+    let summary = hsm::solver::summary(model);
+    match hsm::output::modal::write_modal(dir, stem, model, &summary, &result, request) {
+        Ok(files) => {
+            let lowest: Vec<String> = result
+                .modes
+                .iter()
+                .filter(|m| {
+                    m.eigenvalue.abs()
+                        > 1e-9 * result.modes.last().map_or(0.0, |t| t.eigenvalue.abs())
+                })
+                .take(3)
+                .map(|m| format!("{:.4e}", m.frequency()))
+                .collect();
+            eprintln!(
+                "{}: modal analysis of {} degrees of freedom in {:.2} s; lowest elastic frequencies {} per {}; {} mode plot files; results in {}",
+                deck.display(),
+                result.linearised.len(),
+                started.elapsed().as_secs_f64(),
+                lowest.join(", "),
+                model.units.time,
+                files.plots.len(),
+                dir.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!(
+                "error: cannot write the modal results in {}: {e}",
                 dir.display()
             );
             ExitCode::from(1)

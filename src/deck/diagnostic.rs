@@ -281,6 +281,11 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "give each degree of freedom of a disc on one card",
     ),
     (
+        "E270",
+        "unknown solution mode on *CONTROL card 3",
+        "write EXPLICIT (or leave MODE blank) for the time integration, or MODAL for the natural frequencies and mode shapes",
+    ),
+    (
         "W301",
         "spring between two nodes of the same body",
         "connect nodes of two different bodies: this spring never deforms",

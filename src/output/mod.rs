@@ -12,6 +12,7 @@ pub mod csv;
 pub mod elements_csv;
 pub mod families;
 pub mod listing;
+pub mod modal;
 mod num;
 pub mod plotfile;
 

@@ -295,6 +295,34 @@ impl<'m> CentralDifference<'m> {
         self.family_forces(self.time(), 0.0);
     }
 
+    /// Puts body b at its position at t = 0 plus `displacement[b]`, turned by
+    /// `rotation[b]` (global axes) from its orientation at t = 0, at rest, and evaluates
+    /// the forces there: a mode shape's configuration for the plot file, or a trial
+    /// configuration of a static solution.
+    pub fn impose_configuration(
+        &mut self,
+        displacement: &[Vec3],
+        rotation: &[UnitQuaternion<f64>],
+    ) {
+        for b in 0..self.x.len() {
+            self.x[b] = self.x0[b] + displacement[b];
+            self.q[b] = rotation[b].quaternion() * self.q0[b];
+            self.rot[b] = rotation_matrix(&self.q[b]);
+            for v in [
+                &mut self.v,
+                &mut self.v_pred,
+                &mut self.omega,
+                &mut self.omega_pred,
+            ] {
+                v[b] = Vec3::zeros();
+            }
+            self.m_body[b] = mul_transpose(&self.rot[b], &self.moment[b]);
+        }
+        self.point_kinematics();
+        self.element_forces();
+        self.family_forces(self.time(), 0.0);
+    }
+
     /// Run element loops on rayon's pool regardless of the model's threshold (tests, benchmarks).
     pub fn set_parallel(&mut self, parallel: bool) {
         self.parallel = parallel;

@@ -27,6 +27,7 @@ pub fn model() -> Model {
             gravity: Vec3::new(0.0, 0.0, -9.80665),
             g_unit: 9.80665,
             parallel_threshold: 4096,
+            analysis: Default::default(),
         },
         bodies: vec![
             Body {

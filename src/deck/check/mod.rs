@@ -374,6 +374,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             gravity: ctl.gravity,
             g_unit: ctl.g_unit,
             parallel_threshold: ctl.parallel_threshold,
+            analysis: ctl.analysis,
         },
         bodies,
         secondary_nodes,

@@ -1,11 +1,11 @@
 //! *TITLE, *UNITS and *CONTROL.
 
-use super::super::card::{Section, V, split};
+use super::super::card::{Card, Section, V, split};
 use super::super::diagnostic::Sink;
 use super::fields::*;
 use super::layouts::*;
 use super::*;
-use crate::model::{Units, Vec3};
+use crate::model::{Analysis, ModalRequest, Units, Vec3};
 
 pub(super) fn title(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     const G: &str = "*TITLE";
@@ -63,15 +63,25 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         gravity: Vec3::zeros(),
         g_unit: 9.80665,
         parallel_threshold: 4096,
+        analysis: Analysis::Explicit,
     };
     let Some(card) = s.cards.first() else {
         no_cards(s, G, "a card with at least the end time TEND", sink);
         raw.control = Some(c);
         return;
     };
+    // Card 3 first: a modal analysis needs no end time.
+    // An unknown mode (reported) asks for nothing more.
+    let mode = s.cards.get(2).map(|card| solution_mode(card, sink));
+    c.analysis = mode.flatten().unwrap_or_default();
     let f = split(card, G, CONTROL1, false, sink);
-    let end = req_real(&f[0], "the end time of the run, > 0", sink);
-    c.end_time = positive(&f[0], end, "an end time > 0", sink);
+    if !matches!(mode, None | Some(Some(Analysis::Explicit))) && f[0].is_blank() {
+        // Not used by a modal analysis; the plot files' frames span one cycle.
+        c.end_time = Some(1.0);
+    } else {
+        let end = req_real(&f[0], "the end time of the run, > 0", sink);
+        c.end_time = positive(&f[0], end, "an end time > 0", sink);
+    }
     if let Some(Some(dt)) = blank_real(&f[1], sink) {
         c.dt = positive(
             &f[1],
@@ -131,8 +141,64 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             _ => {}
         }
     }
-    if let Some(card) = s.cards.get(2) {
-        extra_card(card, G, "*CONTROL has two cards", sink);
+    if let Some(card) = s.cards.get(3) {
+        extra_card(card, G, "*CONTROL has three cards", sink);
     }
     raw.control = Some(c);
+}
+
+/// *CONTROL card 3: the solution mode and its parameters.
+fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
+    const G: &str = "*CONTROL";
+    let f = split(card, G, CONTROL3, false, sink);
+    let mode = f[0].text(sink).to_ascii_uppercase();
+    match mode.as_str() {
+        "" | "EXPLICIT" => Some(Analysis::Explicit),
+        "MODAL" => {
+            let mut r = ModalRequest::default();
+            let count = |k: usize, name: &str, default: usize, what: &str, sink: &mut Sink| match f
+                [k]
+                .int(sink)
+            {
+                V::Val(n) if n >= 1 => n as usize,
+                V::Val(n) => {
+                    range(&f[k], format!("{name} = {n} must be >= 1"), what, sink);
+                    default
+                }
+                _ => default,
+            };
+            r.modes = count(
+                1,
+                "NMODES",
+                r.modes,
+                "a number of modes >= 1 (default 10)",
+                sink,
+            );
+            if let Some(Some(a)) = blank_real(&f[2], sink) {
+                r.amplitude = positive(
+                    &f[2],
+                    Some(a),
+                    "a displacement > 0 (length), or blank for a tenth of the model's size",
+                    sink,
+                );
+            }
+            r.frames = count(
+                3,
+                "NFRAME",
+                r.frames,
+                "frames per cycle >= 1 (default 24)",
+                sink,
+            );
+            Some(Analysis::Modal(r))
+        }
+        other => {
+            sink.error(
+                "E270",
+                &f[0].value_loc(),
+                format!("solution mode `{other}` is not known"),
+                "EXPLICIT (time integration, the default) or MODAL (natural frequencies and modes)",
+            );
+            None
+        }
+    }
 }

@@ -24,6 +24,7 @@ pub const CONTROL2: &[Spec] = &[
     real("GUNIT"),
     int("NPAR"),
 ];
+pub const CONTROL3: &[Spec] = &[text("MODE", 10), int("NMODES"), real("AMPL"), int("NFRAME")];
 pub const PRIMARY1: &[Spec] = &[
     int("ID"),
     real("X"),

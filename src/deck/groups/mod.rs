@@ -47,6 +47,7 @@ pub struct Control {
     pub gravity: Vec3,
     pub g_unit: f64,
     pub parallel_threshold: usize,
+    pub analysis: crate::model::Analysis,
 }
 
 #[derive(Debug, Clone)]

@@ -252,8 +252,10 @@ impl<W: Write> Listing<W> {
     }
 }
 
-impl<W: Write> ResultSink for Listing<W> {
-    fn begin(&mut self, model: &Model, summary: &Summary) -> io::Result<()> {
+impl<W: Write> Listing<W> {
+    /// The banner, the echo of the input and the model summary: the head of every
+    /// listing, of a time integration and of a modal analysis alike.
+    pub fn write_preamble(&mut self, model: &Model, summary: &Summary) -> io::Result<()> {
         let labels = UnitLabels::new(&model.units);
         {
             let w = &mut self.out;
@@ -283,6 +285,23 @@ impl<W: Write> ResultSink for Listing<W> {
         }
         self.write_deck(model, &labels)?;
         self.write_summary(model, summary, &labels)?;
+        Ok(())
+    }
+
+    /// Writes text as it is (a section another analysis adds to the listing).
+    pub fn write_text(&mut self, text: &str) -> io::Result<()> {
+        self.out.write_all(text.as_bytes())
+    }
+
+    pub fn flush(&mut self) -> io::Result<()> {
+        self.out.flush()
+    }
+}
+
+impl<W: Write> ResultSink for Listing<W> {
+    fn begin(&mut self, model: &Model, summary: &Summary) -> io::Result<()> {
+        let labels = UnitLabels::new(&model.units);
+        self.write_preamble(model, summary)?;
         section(&mut self.out, 3, "TIME HISTORIES")?;
 
         let disp: Vec<_> = [3, 4, 5, 12, 13, 14]
