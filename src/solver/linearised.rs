@@ -7,7 +7,7 @@
 //! element's tangent over its points (`ElementFamily::tangent`, `SpringGroup::tangent`)
 //! is mapped to the bodies by dx_p = t_b + r_b x arm_p, dtheta_p = r_b, and each point
 //! force g adds the term of its arm turning with the body, -[g]x [arm]x, to the body's
-//! rotational block (docs/theory.md, section 17).
+//! rotational block (docs/theory.md, section 19).
 
 use crate::elements::family::Tangent;
 use crate::model::{Mat3, Model, Vec3};

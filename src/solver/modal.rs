@@ -2,7 +2,7 @@
 //! its initial configuration (`Linearised`), from the symmetric generalized eigenproblem
 //! K phi = omega^2 M phi on the free degrees of freedom, and, where the model has
 //! damping, the damped frequencies and damping ratios from the eigenvalues of the
-//! first-order system [[0, I], [-M^-1 K, -M^-1 C]] (docs/theory.md, section 17).
+//! first-order system [[0, I], [-M^-1 K, -M^-1 C]] (docs/theory.md, section 19).
 
 use super::linearised::Linearised;
 use crate::model::Model;
