@@ -85,13 +85,45 @@ pub struct Solution {
 }
 
 /// The solution mode (*CONTROL card 3, MODE).
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Analysis {
-    /// Explicit central-difference time integration from t = 0 to the end time.
-    #[default]
-    Explicit,
+    /// Explicit central-difference time integration from t = 0 to the end time; with
+    /// `equilibrium`, from the static equilibrium under gravity and the loads at t = 0
+    /// (the prescribed degrees of freedom held at their t = 0 values).
+    Explicit { equilibrium: Option<StaticRequest> },
     /// Natural frequencies and mode shapes about the initial configuration.
     Modal(ModalRequest),
+    /// Nonlinear static solution along the load path: load step i of n at pseudo-time
+    /// t_i = i TEND / n, with the loads' time functions at t_i and gravity times i / n.
+    Static(StaticRequest),
+}
+
+impl Default for Analysis {
+    fn default() -> Self {
+        Analysis::Explicit { equilibrium: None }
+    }
+}
+
+/// Load steps and Newton iterations of a static solution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticRequest {
+    /// Load steps from the unloaded model to the full load. Default 10 (1 for an
+    /// initial equilibrium).
+    pub steps: usize,
+    /// Relative residual at which a load step has converged. Default 1e-8.
+    pub tolerance: f64,
+    /// Newton iterations per load step before the solution stops. Default 25.
+    pub max_iterations: usize,
+}
+
+impl Default for StaticRequest {
+    fn default() -> Self {
+        StaticRequest {
+            steps: 10,
+            tolerance: 1e-8,
+            max_iterations: 25,
+        }
+    }
 }
 
 /// What a modal analysis reports.

@@ -153,6 +153,17 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
     });
     bar.finish();
     match result {
+        Ok(report) if matches!(model.solution.analysis, hsm::model::Analysis::Static(_)) => {
+            eprintln!(
+                "{}: static solution in {} load steps to t = {:.6e} in {:.2} s; results in {}",
+                deck.display(),
+                report.state.step,
+                report.state.time,
+                started.elapsed().as_secs_f64(),
+                dir.display()
+            );
+            ExitCode::SUCCESS
+        }
         Ok(report) => {
             let e = report.state.energies;
             let sc = report.step_control;

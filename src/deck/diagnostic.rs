@@ -283,7 +283,7 @@ pub const CODES: &[(&str, &str, &str)] = &[
     (
         "E270",
         "unknown solution mode on *CONTROL card 3",
-        "write EXPLICIT (or leave MODE blank) for the time integration, or MODAL for the natural frequencies and mode shapes",
+        "write EXPLICIT (or leave MODE blank) for the time integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
     ),
     (
         "W301",

@@ -99,6 +99,8 @@ pub struct CentralDifference<'m> {
     damping_power: f64,
     energy0: f64,
     planar: Vec<[f64; 3]>,
+    /// Multiplies gravity (a static solution's load steps ramp it; 1 in a time integration).
+    gravity_factor: f64,
 }
 
 /// The spring forces on point p, summed from zero in incidence order.
@@ -271,6 +273,7 @@ impl<'m> CentralDifference<'m> {
             damping_power: 0.0,
             energy0: 0.0,
             planar: vec![[0.0; 3]; nb],
+            gravity_factor: 1.0,
         };
         s.start();
         s
@@ -321,6 +324,39 @@ impl<'m> CentralDifference<'m> {
         self.point_kinematics();
         self.element_forces();
         self.family_forces(self.time(), 0.0);
+    }
+
+    /// The force and moment on every body (elements, gravity times `gravity_factor`, and
+    /// the loads at time `t`) in the configuration of the last `impose_configuration`:
+    /// the residual of a static solution, zero on the free degrees of freedom at an
+    /// equilibrium.
+    pub fn static_resultants(&mut self, t: f64, gravity_factor: f64) -> (&[Vec3], &[Vec3]) {
+        self.gravity_factor = gravity_factor;
+        self.body_forces(t);
+        self.gravity_factor = 1.0;
+        (&self.force, &self.moment)
+    }
+
+    /// Body b's inertia tensor about its centre in global axes, as it is turned now.
+    pub fn world_inertia(&self, b: usize) -> Mat3 {
+        self.rot[b] * Mat3::from_diagonal(&self.inertia[b]) * self.rot[b].transpose()
+    }
+
+    /// Restarts the time integration at t = 0 from the configuration of the last
+    /// `impose_configuration` (an initial equilibrium) with the deck's initial
+    /// velocities: the families' state there is committed and the energies restart.
+    pub fn start_from_configuration(&mut self) {
+        for (b, body) in self.model.bodies.iter().enumerate() {
+            self.v[b] = body.velocity;
+            self.omega[b] = body.angular_velocity;
+        }
+        self.step = 0;
+        self.t_base = 0.0;
+        self.step_base = 0;
+        self.work_external = 0.0;
+        self.work_reaction = 0.0;
+        self.dissipated = 0.0;
+        self.start();
     }
 
     /// Run element loops on rayon's pool regardless of the model's threshold (tests, benchmarks).
@@ -752,7 +788,7 @@ impl<'m> CentralDifference<'m> {
 
     /// Element forces gathered on bodies, plus gravity and applied loads.
     fn body_forces(&mut self, t: f64) {
-        let g = self.model.solution.gravity;
+        let g = self.gravity_factor * self.model.solution.gravity;
         // Without gravity and loads the external forces stay zero from `new`.
         if self.has_external {
             for b in 0..self.x.len() {

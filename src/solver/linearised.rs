@@ -10,11 +10,10 @@
 //! rotational block (docs/theory.md, section 19).
 
 use crate::elements::family::Tangent;
-use crate::model::{Mat3, Model, Vec3};
+use crate::model::{Model, Vec3};
+use crate::solver::CentralDifference;
 use crate::solver::dof::dof_modes;
-use crate::solver::points::PointSet;
-use crate::solver::timestep::initial_kinematics;
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, UnitQuaternion};
 
 /// A body degree of freedom: body index and direction 0..6 (X Y Z RX RY RZ).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -39,9 +38,22 @@ impl Linearised {
     /// about the configuration).
     pub fn initial(model: &Model) -> Self {
         let nb = model.bodies.len();
-        let points = PointSet::new(model, &vec![Mat3::identity(); nb]);
+        let mut cd = CentralDifference::new(model, 1.0);
+        cd.impose_configuration(
+            &vec![Vec3::zeros(); nb],
+            &vec![UnitQuaternion::identity(); nb],
+        );
+        Self::of(&cd)
+    }
+
+    /// The model in the configuration `cd` was last evaluated in (its point positions,
+    /// velocities, element loads and tangents there), on the free degrees of freedom.
+    pub fn of(cd: &CentralDifference) -> Self {
+        let model = cd.model();
+        let nb = model.bodies.len();
+        let points = &cd.points;
         let arm: Vec<Vec3> = (0..points.len())
-            .map(|p| points.pos[p] - model.bodies[points.body[p] as usize].position)
+            .map(|p| points.pos[p] - cd.x[points.body[p] as usize])
             .collect();
         let n = 6 * nb;
         let mut k = DMatrix::<f64>::zeros(n, n);
@@ -50,14 +62,13 @@ impl Linearised {
         let at = |p: usize| (points.body[p] as usize, arm[p]);
 
         // Springs: a 6 x 6 tangent over their two points' translations.
-        let springs = crate::elements::spring::SpringGroup::new(model, |n| points.index(n));
-        let rest = vec![Vec3::zeros(); points.len()];
+        let springs = &cd.springs;
+        let mut t = Tangent::zeros(2);
         for i in 0..springs.len() {
-            let (ks, cs) = springs.tangent(i, &points.pos, &rest, &model.curves);
+            let (ks, cs) = springs.tangent(i, &points.pos, &points.vel, &model.curves);
             let ends = springs.params[i].ends.map(|p| p as usize);
-            let mut t = Tangent::zeros(2);
-            for (a, _) in ends.iter().enumerate() {
-                for (b, _) in ends.iter().enumerate() {
+            for a in 0..2 {
+                for b in 0..2 {
                     t.stiffness
                         .view_mut((6 * a, 6 * b), (3, 3))
                         .copy_from(&ks.fixed_view::<3, 3>(3 * a, 3 * b));
@@ -67,22 +78,18 @@ impl Linearised {
                 }
             }
             add_element(&mut k, &mut c, &t, &ends, &at);
-            let out = springs.evaluate(i, &points.pos, &rest, &model.curves);
-            point_force[ends[0]] += out.force_vector;
-            point_force[ends[1]] -= out.force_vector;
+            let f = cd.spring_out(i).force_vector;
+            point_force[ends[0]] += f;
+            point_force[ends[1]] -= f;
         }
 
-        // Element families.
-        let mut kin = initial_kinematics(model, &points);
-        kin.vel.iter_mut().for_each(|v| *v = Vec3::zeros());
-        kin.omega.iter_mut().for_each(|w| *w = Vec3::zeros());
-        let mut families = crate::elements::families(model, &|n| points.index(n));
-        for f in families.iter_mut() {
-            f.evaluate(&kin.view());
+        // Element families, at their last evaluation.
+        let kin = cd.kinematics(cd.time(), 0.0);
+        for f in cd.families() {
             for i in 0..f.len() {
-                let t = f.tangent(i, &kin.view());
-                let pts = f.points(i).to_vec();
-                add_element(&mut k, &mut c, &t, &pts, &at);
+                let t = f.tangent(i, &kin);
+                let pts = f.points(i);
+                add_element(&mut k, &mut c, &t, pts, &at);
                 for (a, &p) in pts.iter().enumerate() {
                     point_force[p] += f.point_loads(i, a).0;
                 }
@@ -103,17 +110,10 @@ impl Linearised {
                 m[(6 * b + d, 6 * b + d)] = body.mass;
             }
             m.view_mut((6 * b + 3, 6 * b + 3), (3, 3))
-                .copy_from(&body.inertia);
+                .copy_from(&cd.world_inertia(b));
         }
 
-        let modes = dof_modes(model);
-        let dofs: Vec<BodyDof> = (0..n)
-            .filter(|&i| modes[i / 6][i % 6].is_free())
-            .map(|i| BodyDof {
-                body: i / 6,
-                direction: i % 6,
-            })
-            .collect();
+        let dofs = free_dofs(model);
         let index: Vec<usize> = dofs.iter().map(|d| 6 * d.body + d.direction).collect();
         let reduce = |a: &DMatrix<f64>| {
             DMatrix::from_fn(index.len(), index.len(), |r, s| a[(index[r], index[s])])
@@ -164,4 +164,17 @@ fn add_element(
             cv += ma.transpose() * cs * me;
         }
     }
+}
+
+/// The free degrees of freedom of a model, body by body (fixed and prescribed ones left
+/// out).
+pub fn free_dofs(model: &Model) -> Vec<BodyDof> {
+    let modes = dof_modes(model);
+    (0..6 * model.bodies.len())
+        .filter(|&i| modes[i / 6][i % 6].is_free())
+        .map(|i| BodyDof {
+            body: i / 6,
+            direction: i % 6,
+        })
+        .collect()
 }

@@ -9,6 +9,7 @@ pub mod modal;
 pub mod points;
 pub mod rotation;
 pub mod run;
+pub mod statics;
 pub mod timestep;
 
 pub use central_difference::CentralDifference;

@@ -5,7 +5,7 @@
 
 use super::central_difference::CentralDifference;
 use super::timestep::{self, Linearisation, RECHECK_EVERY};
-use crate::model::Model;
+use crate::model::{Analysis, Model};
 use crate::output::ResultSink;
 use crate::state::{Due, State, Summary, Termination};
 use std::fmt;
@@ -35,13 +35,15 @@ pub const ENERGY_GROWTH_LIMIT: f64 = 100.0;
 pub enum RunError {
     Io(std::io::Error),
     Unstable(String),
+    /// A static solution or an initial equilibrium found no equilibrium.
+    Static(String),
 }
 
 impl fmt::Display for RunError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             RunError::Io(e) => write!(f, "writing results failed: {e}"),
-            RunError::Unstable(m) => write!(f, "{m}"),
+            RunError::Unstable(m) | RunError::Static(m) => write!(f, "{m}"),
         }
     }
 }
@@ -180,6 +182,24 @@ pub fn run(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunReport, RunError> {
     let summary = summary(model);
+    let equilibrium = match model.solution.analysis {
+        Analysis::Static(request) => {
+            let (_, state) = super::statics::run_static(model, &request, sink, progress)?;
+            let dt = summary.time_step.used;
+            return Ok(RunReport {
+                summary,
+                state,
+                step_control: StepControl {
+                    changes: 0,
+                    smallest: dt,
+                    largest: dt,
+                },
+            });
+        }
+        Analysis::Explicit { equilibrium } => equilibrium,
+        // The modal analysis is not a time integration (`solver::modal`).
+        Analysis::Modal(_) => None,
+    };
     let mut cd = CentralDifference::new(model, summary.time_step.used);
     let mut state = cd.new_state();
     // The linearisation for re-estimates, warmed on the initial configuration so that
@@ -192,6 +212,18 @@ pub fn run(
         largest: cd.dt,
     };
     sink.begin(model, &summary)?;
+    if let Some(request) = equilibrium {
+        // Settle under gravity and the loads at t = 0, the prescribed degrees of
+        // freedom held, then start the integration from there.
+        let mut config = super::statics::Configuration::initial(model);
+        if let Err(e) = super::statics::equilibrium_by_steps(&mut cd, &mut config, &request) {
+            let message = format!("initial equilibrium: {e}");
+            cd.fill_state(&mut state);
+            sink.finish(&state, &Termination::Failed(message.clone()))?;
+            return Err(RunError::Static(message));
+        }
+        cd.start_from_configuration();
+    }
     let sol = &model.solution;
     let end = sol.end_time;
     let mut csv = Schedule {

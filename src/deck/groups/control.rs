@@ -1,11 +1,11 @@
 //! *TITLE, *UNITS and *CONTROL.
 
-use super::super::card::{Card, Section, V, split};
+use super::super::card::{Card, Field, Section, V, split};
 use super::super::diagnostic::Sink;
 use super::fields::*;
 use super::layouts::*;
 use super::*;
-use crate::model::{Analysis, ModalRequest, Units, Vec3};
+use crate::model::{Analysis, ModalRequest, StaticRequest, Units, Vec3};
 
 pub(super) fn title(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     const G: &str = "*TITLE";
@@ -63,19 +63,20 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         gravity: Vec3::zeros(),
         g_unit: 9.80665,
         parallel_threshold: 4096,
-        analysis: Analysis::Explicit,
+        analysis: Analysis::default(),
     };
     let Some(card) = s.cards.first() else {
         no_cards(s, G, "a card with at least the end time TEND", sink);
         raw.control = Some(c);
         return;
     };
-    // Card 3 first: a modal analysis needs no end time.
+    // Card 3 first: a modal analysis needs no end time (nor does a deck whose mode
+    // is already an error).
     // An unknown mode (reported) asks for nothing more.
     let mode = s.cards.get(2).map(|card| solution_mode(card, sink));
     c.analysis = mode.flatten().unwrap_or_default();
     let f = split(card, G, CONTROL1, false, sink);
-    if !matches!(mode, None | Some(Some(Analysis::Explicit))) && f[0].is_blank() {
+    if matches!(mode, Some(None) | Some(Some(Analysis::Modal(_)))) && f[0].is_blank() {
         // Not used by a modal analysis; the plot files' frames span one cycle.
         c.end_time = Some(1.0);
     } else {
@@ -147,28 +148,93 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     raw.control = Some(c);
 }
 
-/// *CONTROL card 3: the solution mode and its parameters.
+/// The MODE word of card 3 as written (fixed columns 1-10, or the first free-format
+/// value), upper case; read again with diagnostics by the mode's own layout.
+fn mode_word(card: &Card) -> String {
+    let text: String = card.chars.iter().collect();
+    let first = if text.contains(',') {
+        text.split(',').next().unwrap_or("").to_string()
+    } else {
+        text.chars().take(10).collect()
+    };
+    first.trim().to_ascii_uppercase()
+}
+
+/// An integer >= 1, or `default` when blank (E113 below 1).
+fn count(f: &Field, name: &str, default: usize, what: &str, sink: &mut Sink) -> usize {
+    match f.int(sink) {
+        V::Val(n) if n >= 1 => n as usize,
+        V::Val(n) => {
+            range(f, format!("{name} = {n} must be >= 1"), what, sink);
+            default
+        }
+        _ => default,
+    }
+}
+
+/// NSTEPS, TOL and MAXIT of a static solution or an initial equilibrium.
+fn static_request(f: &[Field], steps: usize, sink: &mut Sink) -> StaticRequest {
+    let mut r = StaticRequest {
+        steps,
+        ..StaticRequest::default()
+    };
+    r.steps = count(
+        &f[1],
+        "NSTEPS",
+        r.steps,
+        "a number of load steps >= 1",
+        sink,
+    );
+    if let Some(Some(t)) = blank_real(&f[2], sink) {
+        if t > 0.0 && t < 1.0 {
+            r.tolerance = t;
+        } else {
+            range(
+                &f[2],
+                format!("TOL = {t} is not in (0, 1)"),
+                "a relative residual 0 < TOL < 1 (default 1E-8)",
+                sink,
+            );
+        }
+    }
+    r.max_iterations = count(
+        &f[3],
+        "MAXIT",
+        r.max_iterations,
+        "Newton iterations per load step >= 1 (default 25)",
+        sink,
+    );
+    r
+}
+
+/// *CONTROL card 3: the solution mode and its parameters. None for an unknown mode
+/// (reported).
 fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
     const G: &str = "*CONTROL";
-    let f = split(card, G, CONTROL3, false, sink);
-    let mode = f[0].text(sink).to_ascii_uppercase();
-    match mode.as_str() {
-        "" | "EXPLICIT" => Some(Analysis::Explicit),
-        "MODAL" => {
-            let mut r = ModalRequest::default();
-            let count = |k: usize, name: &str, default: usize, what: &str, sink: &mut Sink| match f
-                [k]
-                .int(sink)
-            {
-                V::Val(n) if n >= 1 => n as usize,
+    match mode_word(card).as_str() {
+        "" | "EXPLICIT" => {
+            let f = split(card, G, CONTROL3_EXPLICIT, false, sink);
+            let request = static_request(&f, 1, sink);
+            let equilibrium = match f[4].int(sink) {
+                V::Val(1) => Some(request),
+                V::Val(0) | V::Blank | V::Bad => None,
                 V::Val(n) => {
-                    range(&f[k], format!("{name} = {n} must be >= 1"), what, sink);
-                    default
+                    range(
+                        &f[4],
+                        format!("EQUIL = {n} is not 0 or 1"),
+                        "1: start from the static equilibrium under gravity and the loads at t = 0; 0 or blank: from the deck's positions",
+                        sink,
+                    );
+                    None
                 }
-                _ => default,
             };
+            Some(Analysis::Explicit { equilibrium })
+        }
+        "MODAL" => {
+            let f = split(card, G, CONTROL3_MODAL, false, sink);
+            let mut r = ModalRequest::default();
             r.modes = count(
-                1,
+                &f[1],
                 "NMODES",
                 r.modes,
                 "a number of modes >= 1 (default 10)",
@@ -183,7 +249,7 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
                 );
             }
             r.frames = count(
-                3,
+                &f[3],
                 "NFRAME",
                 r.frames,
                 "frames per cycle >= 1 (default 24)",
@@ -191,12 +257,18 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
             );
             Some(Analysis::Modal(r))
         }
-        other => {
+        "STATIC" => {
+            let f = split(card, G, CONTROL3_STATIC, false, sink);
+            Some(Analysis::Static(static_request(&f, 10, sink)))
+        }
+        _ => {
+            let f = split(card, G, CONTROL3_STATIC, false, sink);
+            let other = f[0].text(sink);
             sink.error(
                 "E270",
                 &f[0].value_loc(),
                 format!("solution mode `{other}` is not known"),
-                "EXPLICIT (time integration, the default) or MODAL (natural frequencies and modes)",
+                "EXPLICIT (time integration, the default), STATIC (static solution by load steps) or MODAL (natural frequencies and modes)",
             );
             None
         }

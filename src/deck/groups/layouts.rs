@@ -24,7 +24,16 @@ pub const CONTROL2: &[Spec] = &[
     real("GUNIT"),
     int("NPAR"),
 ];
-pub const CONTROL3: &[Spec] = &[text("MODE", 10), int("NMODES"), real("AMPL"), int("NFRAME")];
+/// *CONTROL card 3 for each solution mode: the mode and its parameters.
+pub const CONTROL3_MODAL: &[Spec] = &[text("MODE", 10), int("NMODES"), real("AMPL"), int("NFRAME")];
+pub const CONTROL3_STATIC: &[Spec] = &[text("MODE", 10), int("NSTEPS"), real("TOL"), int("MAXIT")];
+pub const CONTROL3_EXPLICIT: &[Spec] = &[
+    text("MODE", 10),
+    int("NSTEPS"),
+    real("TOL"),
+    int("MAXIT"),
+    int("EQUIL"),
+];
 pub const PRIMARY1: &[Spec] = &[
     int("ID"),
     real("X"),

@@ -1,0 +1,312 @@
+//! Static equilibrium by Newton's method on the bodies' free degrees of freedom: the
+//! static solution mode (load steps along the load path) and the initial equilibrium
+//! of a time integration (docs/theory.md, section 20).
+//!
+//! The unknowns are each body's displacement from t = 0 and its rotation; an iteration
+//! solves K dq = R with the tangent of `Linearised::of` (arm terms included, so the
+//! iterations converge quadratically near the solution) and updates x += dt,
+//! R <- exp(dr) R. Prescribed degrees of freedom are held at their t = 0 values.
+
+use super::CentralDifference;
+use super::linearised::{BodyDof, Linearised, free_dofs};
+use super::run::RunError;
+use crate::model::{Model, StaticRequest, Vec3};
+use crate::output::ResultSink;
+use crate::state::{Due, State, Termination};
+use nalgebra::{DVector, UnitQuaternion};
+
+/// How one load step converged.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoadStep {
+    /// Pseudo-time of the step (the loads' time functions are taken there).
+    pub time: f64,
+    /// Gravity factor of the step.
+    pub gravity_factor: f64,
+    pub iterations: usize,
+    /// Final residual over the reference load (see `residual_norm`).
+    pub relative_residual: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum StaticError {
+    #[error("the model has no free degree of freedom: every body is fixed or prescribed")]
+    NoFreeDof,
+    #[error(
+        "the tangent stiffness is singular at t = {time:.6e} (iteration {iteration}): the model is a mechanism or rests on a slack element; free degree of freedom body {body} {direction} has no stiffness. Fix it, add a spring, or solve dynamically"
+    )]
+    Singular {
+        time: f64,
+        iteration: usize,
+        body: u32,
+        direction: &'static str,
+    },
+    #[error(
+        "no equilibrium at t = {time:.6e} after {iterations} Newton iterations (relative residual {residual:.3e}, tolerance {tolerance:.1e}): take more load steps (NSTEPS) or allow more iterations (MAXIT)"
+    )]
+    NotConverged {
+        time: f64,
+        iterations: usize,
+        residual: f64,
+        tolerance: f64,
+    },
+}
+
+const DIRECTIONS: [&str; 6] = ["X", "Y", "Z", "RX", "RY", "RZ"];
+
+/// The configuration of a static solution: each body's displacement from t = 0 and its
+/// rotation from t = 0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Configuration {
+    pub displacement: Vec<Vec3>,
+    pub rotation: Vec<UnitQuaternion<f64>>,
+}
+
+impl Configuration {
+    pub fn initial(model: &Model) -> Self {
+        let nb = model.bodies.len();
+        Configuration {
+            displacement: vec![Vec3::zeros(); nb],
+            rotation: vec![UnitQuaternion::identity(); nb],
+        }
+    }
+}
+
+/// The residual force and moment on the free degrees of freedom, moments divided by
+/// `length` so that one norm weighs both.
+fn residual(
+    cd: &mut CentralDifference,
+    dofs: &[BodyDof],
+    t: f64,
+    g: f64,
+    length: f64,
+) -> DVector<f64> {
+    let (force, moment) = cd.static_resultants(t, g);
+    DVector::from_iterator(
+        dofs.len(),
+        dofs.iter().map(|d| {
+            if d.direction < 3 {
+                force[d.body][d.direction]
+            } else {
+                moment[d.body][d.direction - 3] / length
+            }
+        }),
+    )
+}
+
+/// The external load on the free degrees of freedom (gravity times `g`, loads at t), in
+/// the units of `residual`: the reference of the convergence test.
+fn external(
+    model: &Model,
+    cd: &CentralDifference,
+    dofs: &[BodyDof],
+    t: f64,
+    g: f64,
+    length: f64,
+) -> f64 {
+    let mut f = vec![[0.0; 6]; model.bodies.len()];
+    for (fb, body) in f.iter_mut().zip(&model.bodies) {
+        for (d, gd) in model.solution.gravity.iter().enumerate() {
+            fb[d] = g * body.mass * gd;
+        }
+    }
+    for l in &model.loads {
+        let p = cd.points.index(l.node);
+        let b = cd.points.body[p] as usize;
+        let value = l.function.eval(&model.curves, t);
+        if l.dof < 3 {
+            let mut v = Vec3::zeros();
+            v[l.dof] = value;
+            f[b][l.dof] += value;
+            let m = (cd.points.pos[p] - cd.x[b]).cross(&v);
+            for d in 0..3 {
+                f[b][3 + d] += m[d];
+            }
+        } else {
+            f[b][l.dof] += value;
+        }
+    }
+    dofs.iter()
+        .map(|d| {
+            let v = f[d.body][d.direction];
+            if d.direction < 3 { v } else { v / length }
+        })
+        .map(|v| v * v)
+        .sum::<f64>()
+        .sqrt()
+}
+
+/// Size of the model at t = 0 (the box around bodies and nodes), the length that turns
+/// moments into forces in the residual norm.
+pub fn model_length(model: &Model) -> f64 {
+    let mut lo = Vec3::repeat(f64::INFINITY);
+    let mut hi = Vec3::repeat(f64::NEG_INFINITY);
+    for p in model
+        .bodies
+        .iter()
+        .map(|b| b.position)
+        .chain(model.secondary_nodes.iter().map(|n| n.position))
+    {
+        lo = lo.inf(&p);
+        hi = hi.sup(&p);
+    }
+    let d = (hi - lo).norm();
+    if d > 0.0 { d } else { 1.0 }
+}
+
+/// Newton's method for the equilibrium at pseudo-time `t` with gravity times `g`, from
+/// `config` (updated in place). `cd` is left evaluated at the solution.
+pub fn equilibrium(
+    cd: &mut CentralDifference,
+    config: &mut Configuration,
+    t: f64,
+    g: f64,
+    request: &StaticRequest,
+) -> Result<LoadStep, StaticError> {
+    let model = cd.model();
+    let dofs = free_dofs(model);
+    if dofs.is_empty() {
+        return Err(StaticError::NoFreeDof);
+    }
+    let length = model_length(model);
+    cd.impose_configuration(&config.displacement, &config.rotation);
+    let mut r = residual(cd, &dofs, t, g, length);
+    // The reference: the external load, or the first residual when there is none
+    // (internal preloads), so that the test is relative either way.
+    let reference = external(model, cd, &dofs, t, g, length).max(r.norm());
+    let mut relative = if reference > 0.0 {
+        r.norm() / reference
+    } else {
+        0.0
+    };
+    let mut iterations = 0;
+    while relative > request.tolerance {
+        if iterations == request.max_iterations {
+            return Err(StaticError::NotConverged {
+                time: t,
+                iterations,
+                residual: relative,
+                tolerance: request.tolerance,
+            });
+        }
+        iterations += 1;
+        let lin = Linearised::of(cd);
+        // Residual rows of moments were divided by `length`: scale the tangent alike
+        // (rows), then solve K dq = R for the motion.
+        let mut k = lin.stiffness.clone();
+        for (row, d) in dofs.iter().enumerate() {
+            if d.direction >= 3 {
+                k.row_mut(row).scale_mut(1.0 / length);
+            }
+        }
+        let lu = k.lu();
+        let Some(dq) = lu.solve(&r) else {
+            let weakest = (0..dofs.len())
+                .min_by(|&a, &b| {
+                    lin.stiffness[(a, a)]
+                        .abs()
+                        .total_cmp(&lin.stiffness[(b, b)].abs())
+                })
+                .unwrap_or(0);
+            let d = dofs[weakest];
+            return Err(StaticError::Singular {
+                time: t,
+                iteration: iterations,
+                body: model.bodies[d.body].id,
+                direction: DIRECTIONS[d.direction],
+            });
+        };
+        if !dq.iter().all(|v| v.is_finite()) {
+            let d = dofs[0];
+            return Err(StaticError::Singular {
+                time: t,
+                iteration: iterations,
+                body: model.bodies[d.body].id,
+                direction: DIRECTIONS[d.direction],
+            });
+        }
+        let mut turn = vec![Vec3::zeros(); model.bodies.len()];
+        for (d, v) in dofs.iter().zip(dq.iter()) {
+            if d.direction < 3 {
+                config.displacement[d.body][d.direction] += v;
+            } else {
+                turn[d.body][d.direction - 3] = *v;
+            }
+        }
+        for (q, w) in config.rotation.iter_mut().zip(&turn) {
+            if *w != Vec3::zeros() {
+                *q = UnitQuaternion::from_scaled_axis(*w) * *q;
+            }
+        }
+        cd.impose_configuration(&config.displacement, &config.rotation);
+        r = residual(cd, &dofs, t, g, length);
+        relative = r.norm() / reference;
+    }
+    Ok(LoadStep {
+        time: t,
+        gravity_factor: g,
+        iterations,
+        relative_residual: relative,
+    })
+}
+
+/// The initial equilibrium of a time integration: gravity ramped over `request.steps`
+/// load steps with the loads at t = 0 (the pulse and the loads' histories start from
+/// there). `cd` is left evaluated at the equilibrium.
+pub fn equilibrium_by_steps(
+    cd: &mut CentralDifference,
+    config: &mut Configuration,
+    request: &StaticRequest,
+) -> Result<Vec<LoadStep>, StaticError> {
+    let n = request.steps;
+    (1..=n)
+        .map(|i| equilibrium(cd, config, 0.0, i as f64 / n as f64, request))
+        .collect()
+}
+
+/// The static solution mode: `request.steps` load steps from the unloaded model to
+/// the loads at TEND and full gravity, each converged state written to `sink` with
+/// every output due (the unloaded state first). A step that does not converge ends the
+/// solution: the states written so far are kept and `finish` says why.
+pub fn run_static(
+    model: &Model,
+    request: &StaticRequest,
+    sink: &mut dyn ResultSink,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<(Vec<LoadStep>, State), RunError> {
+    let summary = super::summary(model);
+    let mut cd = CentralDifference::new(model, summary.time_step.used);
+    let mut state = cd.new_state();
+    let mut config = Configuration::initial(model);
+    let due = Due {
+        csv: true,
+        print: true,
+        plot: true,
+    };
+    sink.begin(model, &summary)?;
+    cd.impose_configuration(&config.displacement, &config.rotation);
+    cd.fill_state(&mut state);
+    state.time = 0.0;
+    sink.record(&state, due)?;
+    let mut steps = vec![];
+    let n = request.steps;
+    for i in 1..=n {
+        let factor = i as f64 / n as f64;
+        let t = factor * model.solution.end_time;
+        let result = equilibrium(&mut cd, &mut config, t, factor, request);
+        cd.fill_state(&mut state);
+        state.time = t;
+        state.step = i as u64;
+        match result {
+            Ok(step) => steps.push(step),
+            Err(e) => {
+                let message = e.to_string();
+                sink.finish(&state, &Termination::Failed(message.clone()))?;
+                return Err(RunError::Static(message));
+            }
+        }
+        sink.record(&state, due)?;
+        progress(i as u64, n as u64);
+    }
+    sink.finish(&state, &Termination::Normal)?;
+    Ok((steps, state))
+}
