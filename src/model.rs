@@ -93,6 +93,8 @@ pub enum Analysis {
     Explicit { equilibrium: Option<StaticRequest> },
     /// Natural frequencies and mode shapes about the initial configuration.
     Modal(ModalRequest),
+    /// Implicit Newmark integration from t = 0 to the end time with the deck's DT.
+    Implicit(ImplicitRequest),
     /// Nonlinear static solution along the load path: load step i of n at pseudo-time
     /// t_i = i TEND / n, with the loads' time functions at t_i and gravity times i / n.
     Static(StaticRequest),
@@ -101,6 +103,30 @@ pub enum Analysis {
 impl Default for Analysis {
     fn default() -> Self {
         Analysis::Explicit { equilibrium: None }
+    }
+}
+
+/// Newmark parameters and Newton iterations of an implicit integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImplicitRequest {
+    /// Newmark beta. Default 0.25 (average acceleration, unconditionally stable).
+    pub beta: f64,
+    /// Newmark gamma. Default 0.5 (no numerical damping).
+    pub gamma: f64,
+    /// Relative residual at which a step has converged. Default 1e-8.
+    pub tolerance: f64,
+    /// Newton iterations per step before the run stops. Default 20.
+    pub max_iterations: usize,
+}
+
+impl Default for ImplicitRequest {
+    fn default() -> Self {
+        ImplicitRequest {
+            beta: 0.25,
+            gamma: 0.5,
+            tolerance: 1e-8,
+            max_iterations: 20,
+        }
     }
 }
 

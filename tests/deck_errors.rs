@@ -179,11 +179,11 @@ const CASES: &[Case] = &[
     (
         "e117_extra_card",
         "E117",
-        7,
+        8,
         8,
         "*CONTROL",
         "",
-        "extra card in *CONTROL: *CONTROL has two cards",
+        "extra card in *CONTROL: *CONTROL has three cards",
     ),
     (
         "e118_group_twice",
@@ -582,6 +582,24 @@ const CASES: &[Case] = &[
         "DOF X of node 1 is fixed: its initial velocity 1 is ignored",
     ),
     (
+        "e270_unknown_mode",
+        "E270",
+        7,
+        1,
+        "*CONTROL",
+        "MODE",
+        "solution mode `DYNAMIC` is not known",
+    ),
+    (
+        "e271_implicit_without_dt",
+        "E271",
+        5,
+        11,
+        "*CONTROL",
+        "DT",
+        "MODE IMPLICIT needs the time step DT",
+    ),
+    (
         "w310_disc_without_dof",
         "W310",
         12,
@@ -625,7 +643,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 53);
+    assert_eq!(seen, 55);
 }
 
 #[test]

@@ -149,7 +149,7 @@ fn neck_fundamental_mode_matches_an_explicit_free_vibration() {
 fn bad_solution_cards_are_located_errors() {
     let deck = std::fs::read_to_string(root().join("decks/dri_modes.hsm")).unwrap();
     for (card, id, column, field) in [
-        ("IMPLICIT           1", "E270", 1, "MODE"),
+        ("DYNAMIC            1", "E270", 1, "MODE"),
         ("MODAL              0", "E113", 20, "NMODES"),
         ("MODAL              2     -0.01", "E113", 26, "AMPL"),
     ] {

@@ -283,7 +283,12 @@ pub const CODES: &[(&str, &str, &str)] = &[
     (
         "E270",
         "unknown solution mode on *CONTROL card 3",
-        "write EXPLICIT (or leave MODE blank) for the time integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
+        "write EXPLICIT (or leave MODE blank) for the explicit time integration, IMPLICIT for Newmark's implicit integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
+    ),
+    (
+        "E271",
+        "MODE IMPLICIT without a time step DT",
+        "give DT on *CONTROL card 1: the implicit step is chosen for accuracy, not from the explicit critical step",
     ),
     (
         "W301",

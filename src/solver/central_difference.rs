@@ -326,6 +326,72 @@ impl<'m> CentralDifference<'m> {
         self.family_forces(self.time(), 0.0);
     }
 
+    /// Puts every body at its position at t = 0 plus `displacement[b]`, turned by
+    /// `rotation[b]` from t = 0, moving with `velocity[b]` and `omega[b]` (global axes),
+    /// and evaluates every force there at time `t`, the families' internal states
+    /// advanced by `dt` from their last commit (an implicit integrator's trial state).
+    /// The body resultants are then in `force` and `moment`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn impose_motion(
+        &mut self,
+        t: f64,
+        dt: f64,
+        displacement: &[Vec3],
+        rotation: &[UnitQuaternion<f64>],
+        velocity: &[Vec3],
+        omega: &[Vec3],
+    ) {
+        for b in 0..self.x.len() {
+            self.x[b] = self.x0[b] + displacement[b];
+            self.q[b] = rotation[b].quaternion() * self.q0[b];
+            self.rot[b] = rotation_matrix(&self.q[b]);
+            (self.v[b], self.v_pred[b]) = (velocity[b], velocity[b]);
+            (self.omega[b], self.omega_pred[b]) = (omega[b], omega[b]);
+        }
+        self.point_kinematics();
+        self.element_forces();
+        self.family_forces(t, dt);
+        self.body_forces(t);
+    }
+
+    /// Accepts the families' internal states of the last evaluation (an implicit step
+    /// that has converged).
+    pub fn commit_families(&mut self) {
+        self.commit();
+    }
+
+    /// Power of the dampers in the last evaluation.
+    pub fn damping_power(&self) -> f64 {
+        self.damping_power
+    }
+
+    /// Sets what `fill_state` reports that the explicit step would otherwise keep: the
+    /// step count and time, the bodies' accelerations and reactions, and the energy
+    /// terms accumulated by another integrator.
+    pub fn set_reported(
+        &mut self,
+        step: u64,
+        t: f64,
+        acceleration: &[Vec3],
+        alpha: &[Vec3],
+        work: [f64; 3],
+    ) {
+        self.step = step;
+        self.step_base = step;
+        self.t_base = t;
+        self.a.copy_from_slice(acceleration);
+        self.alpha.copy_from_slice(alpha);
+        // What the constraints add to the element and external loads (zero, to the
+        // integrator's tolerance, on free bodies).
+        for b in 0..self.x.len() {
+            let j = self.world_inertia(b);
+            let w = self.omega[b];
+            self.reaction_force[b] = self.mass[b] * acceleration[b] - self.force[b];
+            self.reaction_moment[b] = j * alpha[b] + w.cross(&(j * w)) - self.moment[b];
+        }
+        [self.work_external, self.work_reaction, self.dissipated] = work;
+    }
+
     /// The force and moment on every body (elements, gravity times `gravity_factor`, and
     /// the loads at time `t`) in the configuration of the last `impose_configuration`:
     /// the residual of a static solution, zero on the free degrees of freedom at an

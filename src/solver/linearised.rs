@@ -77,7 +77,7 @@ impl Linearised {
                         .copy_from(&cs.fixed_view::<3, 3>(3 * a, 3 * b));
                 }
             }
-            add_element(&mut k, &mut c, &t, &ends, &at);
+            add_element(&mut k, &mut c, &t, &ends, &at, &cd.omega);
             let f = cd.spring_out(i).force_vector;
             point_force[ends[0]] += f;
             point_force[ends[1]] -= f;
@@ -89,7 +89,7 @@ impl Linearised {
             for i in 0..f.len() {
                 let t = f.tangent(i, &kin);
                 let pts = f.points(i);
-                add_element(&mut k, &mut c, &t, pts, &at);
+                add_element(&mut k, &mut c, &t, pts, &at, &cd.omega);
                 for (a, &p) in pts.iter().enumerate() {
                     point_force[p] += f.point_loads(i, a).0;
                 }
@@ -136,13 +136,16 @@ impl Linearised {
 }
 
 /// Adds B^T T B of one element over `points` to the body matrices, B the map from the
-/// bodies' [t, r] to the points' [dx, dtheta].
+/// bodies' [t, r] to the points' [dx, dtheta]; and, because a point's velocity
+/// v + omega x arm changes as its arm turns with the body, B^T C W to the stiffness,
+/// W = [[0, -[omega]x [arm]x], [0, 0]] the change of the point's [v, omega] per turn.
 fn add_element(
     k: &mut DMatrix<f64>,
     c: &mut DMatrix<f64>,
     t: &Tangent,
     points: &[usize],
     at: &impl Fn(usize) -> (usize, Vec3),
+    omega: &[Vec3],
 ) {
     // Point a's 6 x 6 map from its body's motion: [I, -[arm]x; 0, I].
     let map = |p: usize| {
@@ -158,8 +161,12 @@ fn add_element(
             let (be, me) = map(pe);
             let ks = t.stiffness.fixed_view::<6, 6>(6 * a, 6 * e);
             let cs = t.damping.fixed_view::<6, 6>(6 * a, 6 * e);
+            let mut we = nalgebra::Matrix6::<f64>::zeros();
+            let (_, arm) = at(pe);
+            we.fixed_view_mut::<3, 3>(0, 3)
+                .copy_from(&(-omega[be].cross_matrix() * arm.cross_matrix()));
             let mut kv = k.view_mut((6 * ba, 6 * be), (6, 6));
-            kv += ma.transpose() * ks * me;
+            kv += ma.transpose() * (ks * me + cs * we);
             let mut cv = c.view_mut((6 * ba, 6 * be), (6, 6));
             cv += ma.transpose() * cs * me;
         }

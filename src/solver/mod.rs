@@ -6,6 +6,7 @@ pub mod ftz;
 pub mod kernels;
 pub mod linearised;
 pub mod modal;
+pub mod newmark;
 pub mod points;
 pub mod rotation;
 pub mod run;

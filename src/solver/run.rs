@@ -196,6 +196,19 @@ pub fn run(
                 },
             });
         }
+        Analysis::Implicit(request) => {
+            let (_, state) = super::newmark::run_implicit(model, &request, sink, progress)?;
+            let dt = model.solution.dt.unwrap_or(summary.time_step.used);
+            return Ok(RunReport {
+                summary,
+                state,
+                step_control: StepControl {
+                    changes: 0,
+                    smallest: dt,
+                    largest: dt,
+                },
+            });
+        }
         Analysis::Explicit { equilibrium } => equilibrium,
         // The modal analysis is not a time integration (`solver::modal`).
         Analysis::Modal(_) => None,

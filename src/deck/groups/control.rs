@@ -5,7 +5,7 @@ use super::super::diagnostic::Sink;
 use super::fields::*;
 use super::layouts::*;
 use super::*;
-use crate::model::{Analysis, ModalRequest, StaticRequest, Units, Vec3};
+use crate::model::{Analysis, ImplicitRequest, ModalRequest, StaticRequest, Units, Vec3};
 
 pub(super) fn title(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     const G: &str = "*TITLE";
@@ -83,13 +83,24 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         let end = req_real(&f[0], "the end time of the run, > 0", sink);
         c.end_time = positive(&f[0], end, "an end time > 0", sink);
     }
-    if let Some(Some(dt)) = blank_real(&f[1], sink) {
-        c.dt = positive(
-            &f[1],
-            Some(dt),
-            "a time step > 0, or blank for DTFRAC x critical step",
-            sink,
-        );
+    match blank_real(&f[1], sink) {
+        Some(Some(dt)) => {
+            c.dt = positive(
+                &f[1],
+                Some(dt),
+                "a time step > 0, or blank for DTFRAC x critical step",
+                sink,
+            )
+        }
+        // The implicit integration's step is the user's choice, not a fraction of the
+        // explicit limit.
+        Some(None) if matches!(c.analysis, Analysis::Implicit(_)) => sink.error(
+            "E271",
+            &f[1].value_loc(),
+            "MODE IMPLICIT needs the time step DT",
+            "a time step > 0 (an implicit step may exceed the explicit critical step many times)",
+        ),
+        _ => {}
     }
     if let Some(fr) = opt_real(&f[2], 0.9, sink) {
         if fr > 0.0 && fr <= 1.0 {
@@ -256,6 +267,54 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
                 sink,
             );
             Some(Analysis::Modal(r))
+        }
+        "IMPLICIT" => {
+            let f = split(card, G, CONTROL3_IMPLICIT, false, sink);
+            let mut r = ImplicitRequest::default();
+            if let Some(Some(b)) = blank_real(&f[1], sink) {
+                if b > 0.0 && b <= 0.5 {
+                    r.beta = b;
+                } else {
+                    range(
+                        &f[1],
+                        format!("BETA = {b} is not in (0, 0.5]"),
+                        "Newmark beta, 0 < BETA <= 0.5 (default 0.25, average acceleration)",
+                        sink,
+                    );
+                }
+            }
+            if let Some(Some(g)) = blank_real(&f[2], sink) {
+                if (0.5..=1.0).contains(&g) {
+                    r.gamma = g;
+                } else {
+                    range(
+                        &f[2],
+                        format!("GAMMA = {g} is not in [0.5, 1]"),
+                        "Newmark gamma, 0.5 <= GAMMA <= 1 (default 0.5)",
+                        sink,
+                    );
+                }
+            }
+            if let Some(Some(t)) = blank_real(&f[3], sink) {
+                if t > 0.0 && t < 1.0 {
+                    r.tolerance = t;
+                } else {
+                    range(
+                        &f[3],
+                        format!("TOL = {t} is not in (0, 1)"),
+                        "a relative residual 0 < TOL < 1 (default 1E-8)",
+                        sink,
+                    );
+                }
+            }
+            r.max_iterations = count(
+                &f[4],
+                "MAXIT",
+                r.max_iterations,
+                "Newton iterations per step >= 1 (default 20)",
+                sink,
+            );
+            Some(Analysis::Implicit(r))
         }
         "STATIC" => {
             let f = split(card, G, CONTROL3_STATIC, false, sink);

@@ -26,6 +26,13 @@ pub const CONTROL2: &[Spec] = &[
 ];
 /// *CONTROL card 3 for each solution mode: the mode and its parameters.
 pub const CONTROL3_MODAL: &[Spec] = &[text("MODE", 10), int("NMODES"), real("AMPL"), int("NFRAME")];
+pub const CONTROL3_IMPLICIT: &[Spec] = &[
+    text("MODE", 10),
+    real("BETA"),
+    real("GAMMA"),
+    real("TOL"),
+    int("MAXIT"),
+];
 pub const CONTROL3_STATIC: &[Spec] = &[text("MODE", 10), int("NSTEPS"), real("TOL"), int("MAXIT")];
 pub const CONTROL3_EXPLICIT: &[Spec] = &[
     text("MODE", 10),
