@@ -4,10 +4,13 @@
 //! `family::ElementFamily`.
 
 pub mod beam;
+pub mod bulk_law;
 pub mod coupled_spring;
+pub mod cylinder_volume;
 pub mod disc;
 pub mod disc_law;
 pub mod family;
+pub mod hexahedron_volume;
 pub mod muscle;
 pub mod muscle_element;
 pub mod relative_motion;

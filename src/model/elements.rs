@@ -13,6 +13,7 @@ pub struct Elements {
     pub discs: Vec<Disc>,
     pub viscoelastic_links: Vec<ViscoelasticLink>,
     pub muscles: Vec<Muscle>,
+    pub hydrodynamics: Vec<Hydrodynamic>,
 }
 
 impl Elements {
@@ -22,6 +23,7 @@ impl Elements {
             && self.discs.is_empty()
             && self.viscoelastic_links.is_empty()
             && self.muscles.is_empty()
+            && self.hydrodynamics.is_empty()
     }
 
     pub fn len(&self) -> usize {
@@ -30,6 +32,7 @@ impl Elements {
             + self.discs.len()
             + self.viscoelastic_links.len()
             + self.muscles.len()
+            + self.hydrodynamics.len()
     }
 }
 
@@ -182,4 +185,52 @@ pub struct Muscle {
     pub active: Option<TimeFunction>,
     /// Rest length (resolved from the geometry when the card leaves it blank).
     pub free_length: f64,
+}
+
+/// The boundary of a hydrodynamic element's fluid.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum FluidShape {
+    /// Hexahedron with bilinear faces through eight nodes in the LS-DYNA order (1-2-3-4
+    /// the bottom face counter-clockwise seen from the top, 5-6-7-8 above them).
+    /// Repeated nodes give a wedge (1 2 3 3 4 5 6 6) or a tetrahedron (1 2 3 3 4 4 4 4).
+    /// Any of the nodes may share a body.
+    Hexahedron { nodes: [NodeRef; 8] },
+    /// Cylinder between two end plates: node 1 the centre of plate 1 (the cylinder's
+    /// axis through it along normal 1), node 2 the centre of plate 2; each plate's
+    /// normal is fixed to its node's body (the two nodes on different bodies).
+    Cylinder {
+        nodes: [NodeRef; 2],
+        /// Unit plate normals at t = 0 (global axes), normal 1 pointing into the fluid,
+        /// normal 2 roughly along normal 1.
+        normals: [Vec3; 2],
+        /// Cross-section area of the cylinder (normal to its axis), length^2.
+        area: f64,
+    },
+}
+
+/// Pressure of the fluid on its compressive volume strain c = (V0 - V) / V0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum BulkResponse {
+    /// p = K c, K the bulk modulus (pressure units).
+    Linear { bulk_modulus: f64 },
+    /// p = scale * curve(c).
+    Tabulated { curve: usize, scale: f64 },
+}
+
+/// A closed fluid-filled volume (the nucleus of a disc, the abdominal viscera) whose
+/// pressure pushes on the bodies around it (`elements::hydrodynamic`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Hydrodynamic {
+    pub id: u32,
+    pub shape: FluidShape,
+    pub response: BulkResponse,
+    /// Bulk viscosity C: viscous pressure -C (dV/dt) / V0 (pressure times time).
+    /// Default 0.
+    pub viscosity: f64,
+    /// The fluid cannot pull: no pressure at volumes above V0, total pressure >= 0.
+    /// Default false.
+    pub compression_only: bool,
+    /// Reference (zero-pressure) volume V0, length^3: resolved from the geometry at
+    /// t = 0 when the card leaves it blank; a smaller value pre-pressurises the fluid.
+    pub reference_volume: f64,
 }
