@@ -154,6 +154,11 @@ pub enum Quantity {
     AngularVelocity,
     Energy,
     Dimensionless,
+    /// Length cubed (a fluid's volume) and its rate.
+    Volume,
+    VolumeRate,
+    /// Force per length squared.
+    Pressure,
 }
 
 /// One output channel of every element of a family.

@@ -11,6 +11,7 @@ pub mod disc;
 pub mod disc_law;
 pub mod family;
 pub mod hexahedron_volume;
+pub mod hydrodynamic;
 pub mod muscle;
 pub mod muscle_element;
 pub mod relative_motion;
@@ -36,6 +37,7 @@ pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<d
             model, point_of,
         )),
         Box::new(muscle_element::MuscleFamily::new(model, point_of)),
+        Box::new(hydrodynamic::HydrodynamicFamily::new(model, point_of)),
     ];
     families.into_iter().filter(|f| !f.is_empty()).collect()
 }

@@ -208,6 +208,16 @@ pub enum FluidShape {
     },
 }
 
+impl Hydrodynamic {
+    /// The element's nodes in order (8 for a hexahedron, 2 for a cylinder).
+    pub fn nodes(&self) -> &[NodeRef] {
+        match &self.shape {
+            FluidShape::Hexahedron { nodes } => nodes,
+            FluidShape::Cylinder { nodes, .. } => nodes,
+        }
+    }
+}
+
 /// Pressure of the fluid on its compressive volume strain c = (V0 - V) / V0.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum BulkResponse {

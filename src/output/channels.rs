@@ -22,6 +22,9 @@ pub enum Dim {
     Inertia,
     Stiffness,
     Damping,
+    Volume,
+    VolumeRate,
+    Pressure,
     /// Pure number (quaternion components, relative errors).
     None,
 }
@@ -43,6 +46,9 @@ pub struct UnitLabels {
     pub inertia: String,
     pub stiffness: String,
     pub damping: String,
+    pub volume: String,
+    pub volume_rate: String,
+    pub pressure: String,
     pub none: String,
 }
 
@@ -77,6 +83,9 @@ impl UnitLabels {
             inertia: format!("{m}*{l}^2"),
             stiffness: format!("{f}/{l}"),
             damping: format!("{f}*{t}/{l}"),
+            volume: format!("{l}^3"),
+            volume_rate: format!("{l}^3/{t}"),
+            pressure: format!("{f}/{l}^2"),
             none: "-".into(),
         }
     }
@@ -97,6 +106,9 @@ impl UnitLabels {
             Dim::Inertia => &self.inertia,
             Dim::Stiffness => &self.stiffness,
             Dim::Damping => &self.damping,
+            Dim::Volume => &self.volume,
+            Dim::VolumeRate => &self.volume_rate,
+            Dim::Pressure => &self.pressure,
             Dim::None => &self.none,
         }
     }
@@ -114,6 +126,9 @@ pub fn dim_of(q: crate::elements::family::Quantity) -> Dim {
         Quantity::AngularVelocity => Dim::AngularVelocity,
         Quantity::Energy => Dim::Energy,
         Quantity::Dimensionless => Dim::None,
+        Quantity::Volume => Dim::Volume,
+        Quantity::VolumeRate => Dim::VolumeRate,
+        Quantity::Pressure => Dim::Pressure,
     }
 }
 

@@ -39,6 +39,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("disc", "DS"),
     ("solid3", "VL"),
     ("muscle", "MU"),
+    ("hydrodynamic", "HY"),
 ];
 
 /// Header view of one body: user id and centre of gravity at t = 0
@@ -87,7 +88,7 @@ pub struct PlotChannel {
 /// An element family in the header (version 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotFamily {
-    /// "beam", "spring6", "disc", "solid3" or "muscle".
+    /// "beam", "spring6", "disc", "solid3", "muscle" or "hydrodynamic".
     pub name: String,
     /// "BM", "CS", "DS", "VL" or "MU".
     pub prefix: String,
@@ -197,6 +198,9 @@ pub fn quantity_word(q: Quantity) -> &'static str {
         Quantity::AngularVelocity => "angular_velocity",
         Quantity::Energy => "energy",
         Quantity::Dimensionless => "dimensionless",
+        Quantity::Volume => "volume",
+        Quantity::VolumeRate => "volume_rate",
+        Quantity::Pressure => "pressure",
     }
 }
 
@@ -211,6 +215,9 @@ pub fn quantity_of_word(w: &str) -> Option<Quantity> {
         "angular_velocity" => Quantity::AngularVelocity,
         "energy" => Quantity::Energy,
         "dimensionless" => Quantity::Dimensionless,
+        "volume" => Quantity::Volume,
+        "volume_rate" => Quantity::VolumeRate,
+        "pressure" => Quantity::Pressure,
         _ => return None,
     })
 }
@@ -285,6 +292,7 @@ fn model_elements(model: &Model) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
         listed(&e.discs, |x| (x.id, &x.nodes)),
         listed(&e.viscoelastic_links, |x| (x.id, &x.nodes)),
         listed(&e.muscles, |x| (x.id, &x.nodes)),
+        listed(&e.hydrodynamics, |x| (x.id, x.nodes())),
     ]
 }
 

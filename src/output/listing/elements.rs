@@ -2,7 +2,7 @@
 //! interpreted (nodes as user ids, defaults and free lengths resolved).
 
 use super::super::num::Sci;
-use crate::model::{DISC_DOF_NAMES, DiscResponse, Model, SectionOrientation};
+use crate::model::{BulkResponse, DISC_DOF_NAMES, DiscResponse, FluidShape, Model, SectionOrientation};
 use nalgebra::{Matrix3, Matrix6};
 use std::io::{self, Write};
 
@@ -178,6 +178,49 @@ pub(super) fn write_elements(w: &mut impl Write, model: &Model) -> io::Result<()
                     ("L0", m.free_length),
                 ],
             )?;
+        }
+    }
+    if !e.hydrodynamics.is_empty() {
+        writeln!(w)?;
+        writeln!(w, "  hydrodynamic: {}  (fluid-filled volumes)", e.hydrodynamics.len())?;
+        for h in &e.hydrodynamics {
+            let nodes: Vec<String> = h.nodes().iter().map(|&n| model.node_id(n).to_string()).collect();
+            let shape = match h.shape {
+                FluidShape::Hexahedron { .. } => "hexahedron".to_string(),
+                FluidShape::Cylinder { area, .. } => format!("cylinder area{}", Sci(area)),
+            };
+            let law = match h.response {
+                BulkResponse::Linear { bulk_modulus } => format!("bulk modulus{}", Sci(bulk_modulus)),
+                BulkResponse::Tabulated { curve, scale } => format!(
+                    "pressure curve {} scale {}",
+                    model.curves[curve].id,
+                    Sci(scale).to_string().trim()
+                ),
+            };
+            let action = if h.compression_only {
+                "compression only"
+            } else {
+                "both ways"
+            };
+            writeln!(
+                w,
+                "     hydrodynamic {}  {shape}  nodes {}  {law}  {action}",
+                h.id,
+                nodes.join(" ")
+            )?;
+            if let FluidShape::Cylinder { normals, .. } = h.shape {
+                for (k, n) in normals.iter().enumerate() {
+                    writeln!(
+                        w,
+                        "         normal {} ({}, {}, {})",
+                        k + 1,
+                        Sci(n.x),
+                        Sci(n.y),
+                        Sci(n.z)
+                    )?;
+                }
+            }
+            pairs(w, &[("C", h.viscosity), ("V0", h.reference_volume)])?;
         }
     }
     Ok(())
