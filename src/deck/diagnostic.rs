@@ -281,6 +281,26 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "give each degree of freedom of a disc on one card",
     ),
     (
+        "E240",
+        "hydrodynamic element with a volume at t = 0 that is not positive",
+        "order a hexahedron's nodes as LS-DYNA does (1-4 counter-clockwise seen from 5-8, 5-8 above 1-4); point a cylinder's normal from plate 1 towards plate 2",
+    ),
+    (
+        "E241",
+        "hydrodynamic hexahedron with all nodes on one rigid body",
+        "put the nodes on at least two bodies (e.g. N1-N4 on the lower end plate, N5-N8 on the upper): a rigid body cannot change the volume",
+    ),
+    (
+        "E242",
+        "hydrodynamic cylinder without an axis",
+        "give the plate normal NX NY NZ, or move the plate centres N1 and N2 apart",
+    ),
+    (
+        "E243",
+        "hydrodynamic cylinder with a zero plate normal",
+        "give a non-zero normal NX NY NZ, or leave all three blank for the direction from N1 to N2",
+    ),
+    (
         "W301",
         "spring between two nodes of the same body",
         "connect nodes of two different bodies: this spring never deforms",
@@ -329,6 +349,16 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "W310",
         "disc without any degree of freedom",
         "add a card per degree of freedom after the disc card, or remove the disc",
+    ),
+    (
+        "W311",
+        "hydrodynamic reference volume V0 differs from the volume at t = 0",
+        "leave V0 blank for a fluid at zero pressure at t = 0; a V0 above the volume pre-pressurises it",
+    ),
+    (
+        "W312",
+        "hydrodynamic pressure curve not zero at zero compression",
+        "start the pressure curve at (0, 0), or accept a fluid under pressure at V0",
     ),
 ];
 

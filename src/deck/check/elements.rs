@@ -2,12 +2,14 @@
 //! t = 0) and the building of `Model::elements`.
 
 use super::super::diagnostic::{Loc, Sink};
-use super::super::groups::{Raw, RawBeam, RawEnds, RawOrientation, RawResponse, parallel};
+use super::super::groups::{
+    Raw, RawBeam, RawEnds, RawFluidShape, RawOrientation, RawResponse, parallel,
+};
 use super::define;
 use super::refs::Refs;
 use crate::model::{
-    Beam, CoupledSpring, Disc, DiscDof, DiscResponse, Elements, Mat3, Muscle, NodeRef,
-    SectionOrientation, ViscoelasticLink,
+    Beam, BulkResponse, CoupledSpring, Disc, DiscDof, DiscResponse, Elements, FluidShape,
+    Hydrodynamic, Mat3, Muscle, NodeRef, SectionOrientation, Vec3, ViscoelasticLink,
 };
 use std::collections::HashMap;
 
@@ -124,7 +126,7 @@ pub(super) fn build(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Elements {
         discs: discs(raw, &frames, refs, sink),
         viscoelastic_links: links(raw, refs, sink),
         muscles: muscles(raw, refs, sink),
-        hydrodynamics: Vec::new(),
+        hydrodynamics: hydrodynamics(raw, refs, sink),
     }
 }
 
@@ -357,4 +359,188 @@ fn muscles(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Vec<Muscle> {
         });
     }
     out
+}
+
+/// The hydrodynamic elements: ids (E220), nodes (E204), the pressure curve (E212), a
+/// cylinder's plates on two bodies (E224) and a hexahedron's nodes on more than one
+/// (E241), the axis of a cylinder without a normal (E242), a positive volume at t = 0
+/// (E240), and warnings for a fluid pressurised at t = 0 (W311, W312).
+fn hydrodynamics(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Vec<Hydrodynamic> {
+    let mut ids = Ids::new();
+    let mut out = Vec::new();
+    for h in &raw.hydrodynamics {
+        let name = h.id.map(|i| i.to_string()).unwrap_or("?".into());
+        let response = match h.curve {
+            None => Some(BulkResponse::Linear { bulk_modulus: h.k }),
+            Some(_) => refs
+                .curve(h.curve, &h.curve_loc, sink)
+                .map(|curve| BulkResponse::Tabulated { curve, scale: h.k }),
+        };
+        let Some(raw_shape) = h.shape else {
+            define(&mut ids, h.id, &h.id_loc, (), "E220", "hydrodynamic", sink);
+            continue;
+        };
+        let shape = match raw_shape {
+            RawFluidShape::Cylinder { area, normal } => {
+                let e = RawEnds {
+                    id: h.id,
+                    id_loc: h.id_loc.clone(),
+                    nodes: [h.nodes[0].0, h.nodes[1].0],
+                    node_locs: [h.nodes[0].1.clone(), h.nodes[1].1.clone()],
+                };
+                let Some(nodes) = ends(&e, &mut ids, "hydrodynamic", refs, sink) else {
+                    continue;
+                };
+                let (Some(a), Some(b)) = (refs.position(nodes[0]), refs.position(nodes[1])) else {
+                    continue;
+                };
+                let n = match normal {
+                    Some(n) => n.normalize(),
+                    None if a == b => {
+                        sink.error(
+                            "E242",
+                            &h.nodes[1].1,
+                            format!(
+                                "hydrodynamic {name}: the plate centres coincide and NX NY NZ is blank: the cylinder has no axis"
+                            ),
+                            "plate centres at distinct positions, or the plate normal NX NY NZ",
+                        );
+                        continue;
+                    }
+                    None => (b - a).normalize(),
+                };
+                FluidShape::Cylinder {
+                    nodes,
+                    normals: [n, n],
+                    area,
+                }
+            }
+            RawFluidShape::Hexahedron => {
+                define(&mut ids, h.id, &h.id_loc, (), "E220", "hydrodynamic", sink);
+                let nodes: Vec<Option<NodeRef>> =
+                    h.nodes.iter().map(|(id, loc)| refs.node(*id, loc, sink)).collect();
+                let Some(nodes) = nodes.into_iter().collect::<Option<Vec<NodeRef>>>() else {
+                    continue;
+                };
+                let bodies: Vec<Option<usize>> = nodes.iter().map(|&n| refs.body(n)).collect();
+                if bodies.iter().all(|b| b.is_some() && *b == bodies[0]) {
+                    sink.error(
+                        "E241",
+                        &span_locs(&h.nodes[0].1, &h.nodes[7].1),
+                        format!(
+                            "hydrodynamic {name}: all eight nodes are on the body of primary node {}: its volume never changes",
+                            refs.primary_id(bodies[0].unwrap_or(0))
+                        ),
+                        "nodes on at least two bodies (e.g. N1-N4 on the lower end plate, N5-N8 on the upper)",
+                    );
+                    continue;
+                }
+                FluidShape::Hexahedron {
+                    nodes: std::array::from_fn(|i| nodes[i]),
+                }
+            }
+        };
+        let positions: Option<Vec<Vec3>> = match &shape {
+            FluidShape::Hexahedron { nodes } => nodes.iter().map(|&n| refs.position(n)).collect(),
+            FluidShape::Cylinder { nodes, .. } => nodes.iter().map(|&n| refs.position(n)).collect(),
+        };
+        let Some(positions) = positions else { continue };
+        let volume = initial_volume_at(&shape, &positions);
+        if !(volume > 0.0) {
+            let hint = match shape {
+                FluidShape::Hexahedron { .. } => {
+                    "nodes 1-4 counter-clockwise seen from nodes 5-8 (LS-DYNA order), 5-8 above 1-4"
+                }
+                FluidShape::Cylinder { .. } => {
+                    "plate 2 on the side of plate 1 the normal NX NY NZ points to"
+                }
+            };
+            sink.error(
+                "E240",
+                &h.shape_loc,
+                format!("hydrodynamic {name}: its volume at t = 0 is {volume:e}, not positive"),
+                hint,
+            );
+            continue;
+        }
+        let Some(response) = response else { continue };
+        let reference_volume = match h.v0 {
+            Some(Some(v0)) => {
+                if (v0 - volume).abs() > 1e-6 * volume {
+                    sink.warn(
+                        "W311",
+                        &h.v0_loc,
+                        format!(
+                            "hydrodynamic {name}: V0 = {v0:e} differs from its volume at t = 0, {volume:e}: the fluid starts at compressive strain {:e}",
+                            (v0 - volume) / v0
+                        ),
+                        "V0 blank for a fluid at zero pressure at t = 0",
+                    );
+                }
+                v0
+            }
+            Some(None) => volume,
+            None => continue,
+        };
+        if let BulkResponse::Tabulated { curve, .. } = response {
+            let c = &raw.curves[curve];
+            let at_zero = crate::model::Curve {
+                id: 0,
+                x: c.x.clone(),
+                y: c.y.clone(),
+                extrapolation: if c.linear {
+                    crate::model::Extrapolation::Linear
+                } else {
+                    crate::model::Extrapolation::Hold
+                },
+            };
+            if c.complete && !c.x.is_empty() && at_zero.eval(0.0) != 0.0 {
+                sink.warn(
+                    "W312",
+                    &h.curve_loc,
+                    format!(
+                        "hydrodynamic {name}: pressure curve {} is {:e} at zero compression: the fluid is under pressure at V0",
+                        c.id.unwrap_or(0),
+                        at_zero.eval(0.0)
+                    ),
+                    "a pressure curve through (0, 0)",
+                );
+            }
+        }
+        out.push(Hydrodynamic {
+            id: h.id.unwrap_or(0),
+            shape,
+            response,
+            viscosity: h.viscosity,
+            compression_only: h.compression_only,
+            reference_volume,
+        });
+    }
+    out
+}
+
+/// The volume of a shape with its nodes at `positions` (in the shape's node order).
+fn initial_volume_at(shape: &FluidShape, positions: &[Vec3]) -> f64 {
+    match shape {
+        FluidShape::Hexahedron { .. } => {
+            let x: [Vec3; 8] = std::array::from_fn(|i| positions[i]);
+            crate::elements::hexahedron_volume::volume_and_gradient(&x).0
+        }
+        FluidShape::Cylinder { normals, area, .. } => crate::elements::cylinder_volume::Cylinder {
+            c: [positions[0], positions[1]],
+            n: *normals,
+            area: *area,
+        }
+        .volume_and_gradient()
+        .0,
+    }
+}
+
+/// One location from the start of `first` to the end of `last` (same card).
+fn span_locs(first: &Loc, last: &Loc) -> Loc {
+    Loc {
+        width: (last.column + last.width).saturating_sub(first.column).max(1),
+        field: "N1-N8",
+        ..first.clone()
+    }
 }

@@ -237,3 +237,30 @@ pub const MUSCLE1: &[Spec] = &[
     real("TSTART"),
 ];
 pub const MUSCLE2: &[Spec] = &[real("KSE"), real("KLT"), real("B1"), real("B2")];
+pub const HYDRO1: &[Spec] = &[
+    int("ID"),
+    int("SHAPE"),
+    real("K"),
+    int("LCID"),
+    real("C"),
+    int("COMP"),
+    real("V0"),
+];
+pub const HYDRO_HEX: &[Spec] = &[
+    int("N1"),
+    int("N2"),
+    int("N3"),
+    int("N4"),
+    int("N5"),
+    int("N6"),
+    int("N7"),
+    int("N8"),
+];
+pub const HYDRO_CYL: &[Spec] = &[
+    int("N1"),
+    int("N2"),
+    real("AREA"),
+    real("NX"),
+    real("NY"),
+    real("NZ"),
+];

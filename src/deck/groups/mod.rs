@@ -8,6 +8,7 @@ mod disc;
 mod ends;
 mod fields;
 mod frame;
+mod hydrodynamic;
 mod layouts;
 mod motion;
 mod muscle;
@@ -21,6 +22,7 @@ pub use beam::{RawBeam, RawOrientation};
 pub use disc::{RawDisc, RawResponse};
 pub use ends::RawEnds;
 pub use frame::{RawFrame, parallel};
+pub use hydrodynamic::{RawFluidShape, RawHydrodynamic};
 pub use muscle::RawMuscle;
 pub use solid3::RawSolid3;
 pub use spring6::RawSpring6;
@@ -176,6 +178,7 @@ pub struct Raw {
     pub discs: Vec<RawDisc>,
     pub solids3: Vec<RawSolid3>,
     pub muscles: Vec<RawMuscle>,
+    pub hydrodynamics: Vec<RawHydrodynamic>,
     /// First header card of the deck (where deck-level messages point).
     pub first_card: Option<Loc>,
 }
@@ -222,6 +225,7 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             "DISC" => disc::disc(s, &mut raw, sink),
             "SOLID3" => solid3::solid3(s, &mut raw, sink),
             "MUSCLE" => muscle::muscle(s, &mut raw, sink),
+            "HYDRODYNAMIC" => hydrodynamic::hydrodynamic(s, &mut raw, sink),
             _ => {}
         }
     }
