@@ -501,6 +501,42 @@ const CASES: &[Case] = &[
         "degree of freedom flexion of disc 1 is already given on line 13",
     ),
     (
+        "e240_fluid_volume_not_positive",
+        "E240",
+        12,
+        20,
+        "*HYDRODYNAMIC",
+        "SHAPE",
+        "hydrodynamic 1: its volume at t = 0 is -1e-3, not positive",
+    ),
+    (
+        "e241_fluid_on_one_body",
+        "E241",
+        13,
+        10,
+        "*HYDRODYNAMIC",
+        "N1-N8",
+        "hydrodynamic 1: all eight nodes are on the body of primary node 2: its volume never changes",
+    ),
+    (
+        "e242_fluid_cylinder_without_axis",
+        "E242",
+        15,
+        20,
+        "*HYDRODYNAMIC",
+        "N2",
+        "hydrodynamic 1: the plate centres coincide and NX NY NZ is blank: the cylinder has no axis",
+    ),
+    (
+        "e243_fluid_zero_normal",
+        "E243",
+        13,
+        31,
+        "*HYDRODYNAMIC",
+        "NX-NZ",
+        "hydrodynamic 1: the plate normal is zero",
+    ),
+    (
         "w301_same_body",
         "W301",
         17,
@@ -590,6 +626,24 @@ const CASES: &[Case] = &[
         "",
         "disc 1 has no degree-of-freedom card: all six are free and it carries nothing",
     ),
+    (
+        "w311_fluid_prepressurised",
+        "W311",
+        12,
+        67,
+        "*HYDRODYNAMIC",
+        "V0",
+        "hydrodynamic 1: V0 = 2e-3 differs from its volume at t = 0, 1e-3: the fluid starts at compressive strain 5e-1",
+    ),
+    (
+        "w312_fluid_curve_not_through_zero",
+        "W312",
+        12,
+        40,
+        "*HYDRODYNAMIC",
+        "LCID",
+        "hydrodynamic 1: pressure curve 1 is 1e5 at zero compression: the fluid is under pressure at V0",
+    ),
 ];
 
 fn check(d: &Diagnostic, c: &Case) {
@@ -625,7 +679,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 53);
+    assert_eq!(seen, 57);
 }
 
 #[test]
@@ -638,7 +692,7 @@ fn every_warning_deck_reads_with_exactly_its_warning() {
         check(&l.warnings[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 10);
+    assert_eq!(seen, 12);
 }
 
 #[test]

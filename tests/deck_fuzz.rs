@@ -19,7 +19,7 @@ impl Rng {
 }
 
 const ALPHABET: &[u8] =
-    b" 0123456789.,+-eEdD*$\t\n\r\xff\xc3\xa9xyzPRIMARYNODESPRINGCURVEBEAMDISCFRAMESOLID3SPRING6MUSCLE_";
+    b" 0123456789.,+-eEdD*$\t\n\r\xff\xc3\xa9xyzPRIMARYNODESPRINGCURVEBEAMDISCFRAMESOLID3SPRING6MUSCLEHYDRODYNAMIC_";
 
 fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
     let mut v = src.to_vec();
@@ -97,6 +97,7 @@ fn mutated_decks_never_panic() {
         "disc_motion_segment",
         "ligament_creep",
         "muscle_isometric",
+        "nucleus_compression",
     ] {
         seeds.push(std::fs::read(root.join(format!("decks/{deck}.hsm"))).unwrap());
     }
@@ -170,6 +171,7 @@ fn every_field_of_the_element_decks_replaced_by_junk_never_panics() {
         "disc_motion_segment",
         "ligament_creep",
         "muscle_isometric",
+        "nucleus_compression",
     ] {
         let text = std::fs::read_to_string(root.join(format!("decks/{deck}.hsm"))).unwrap();
         let lines: Vec<&str> = text.lines().collect();
