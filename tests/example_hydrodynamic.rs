@@ -55,7 +55,11 @@ fn nucleus_deck_compresses_by_the_bulk_stiffness() {
     assert_eq!(capture.ended, Some(Termination::Normal));
     let last = capture.states.last().unwrap();
     let d = model.bodies[1].position.z - last.bodies[1].position.z;
-    let f = last.elements.iter().position(|f| f.name == "hydrodynamic").unwrap();
+    let f = last
+        .elements
+        .iter()
+        .position(|f| f.name == "hydrodynamic")
+        .unwrap();
     let family = &last.elements[f];
     let at = |name: &str| family.channels.iter().position(|c| c.name == name).unwrap();
     let values = family.element(0);

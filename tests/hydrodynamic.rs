@@ -47,7 +47,9 @@ fn hydro(model: &Model, shape: FluidShape, viscosity: f64, compression_only: boo
     Hydrodynamic {
         id: 1,
         shape,
-        response: BulkResponse::Linear { bulk_modulus: WATER },
+        response: BulkResponse::Linear {
+            bulk_modulus: WATER,
+        },
         viscosity,
         compression_only,
         reference_volume: initial_volume(model, &shape),
@@ -63,7 +65,12 @@ fn cubes(n: usize, a: f64, viscosity: f64, compression_only: bool) -> Model {
         let nodes: [NodeRef; 8] = std::array::from_fn(|c| {
             NodeRef::Primary(mb.body(shift + corners(a)[c], 0.1, Mat3::identity() * 1e-5))
         });
-        let mut h = hydro(mb.model(), FluidShape::Hexahedron { nodes }, viscosity, compression_only);
+        let mut h = hydro(
+            mb.model(),
+            FluidShape::Hexahedron { nodes },
+            viscosity,
+            compression_only,
+        );
         h.id = e as u32 + 1;
         mb.elements().hydrodynamics.push(h);
     }
@@ -100,7 +107,11 @@ fn uniform_compression_of_a_cube_pushes_k_dv_over_v0_times_each_face() {
     assert!((got / exact - 1.0).abs() < 1e-12);
     let mut out = [0.0; 5];
     f.output(0, &mut out);
-    assert!((out[0] / (lambda * a).powi(3) - 1.0).abs() < 1e-14, "volume {}", out[0]);
+    assert!(
+        (out[0] / (lambda * a).powi(3) - 1.0).abs() < 1e-14,
+        "volume {}",
+        out[0]
+    );
     assert!((out[3] / p - 1.0).abs() < 1e-12, "pressure {}", out[3]);
     // E = K V0 c^2 / 2.
     let e = 0.5 * WATER * a.powi(3) * (1.0 - lambda.powi(3)).powi(2);
@@ -142,7 +153,11 @@ fn column(
     compression_only: bool,
 ) -> Hydrodynamic {
     let b0 = mb.body(Vec3::zeros(), masses[0], Mat3::identity() * 1e-4);
-    let b1 = mb.body(Vec3::new(0.0, 0.0, height), masses[1], Mat3::identity() * 1e-4);
+    let b1 = mb.body(
+        Vec3::new(0.0, 0.0, height),
+        masses[1],
+        Mat3::identity() * 1e-4,
+    );
     let shape = FluidShape::Cylinder {
         nodes: [NodeRef::Primary(b0), NodeRef::Primary(b1)],
         normals: [Vec3::z(); 2],
@@ -171,7 +186,9 @@ fn no_force_under_rigid_motion_of_a_compressed_hexahedron_or_cylinder() {
     f.evaluate(&k.view());
     // Scale: the force of a 1 % compression on a face.
     let scale = WATER * 0.01 * 0.02f64.powi(2);
-    let worst = (0..8).map(|p| f.point_loads(0, p).0.norm()).fold(0.0, f64::max);
+    let worst = (0..8)
+        .map(|p| f.point_loads(0, p).0.norm())
+        .fold(0.0, f64::max);
     println!("hexahedron: largest force {worst:e} of scale {scale:e}");
     assert!(worst < 1e-9 * scale);
 
@@ -227,7 +244,10 @@ fn viscous_pressure_and_the_compression_only_clip_follow_their_closed_forms() {
         let p = WATER * (1.0 - lambda.powi(3)) + p_visc;
         let exact = p * (lambda * a).powi(2);
         let got = plus_x_face_force(&f, 0);
-        println!("viscous face force {got} vs {exact}: {:e}", got / exact - 1.0);
+        println!(
+            "viscous face force {got} vs {exact}: {:e}",
+            got / exact - 1.0
+        );
         assert!((got / exact - 1.0).abs() < 1e-12);
         // Dissipation C V'^2 / V0.
         let d = c * vdot * vdot / a.powi(3);
@@ -242,7 +262,11 @@ fn viscous_pressure_and_the_compression_only_clip_follow_their_closed_forms() {
         let p = WATER * (1.0 - lambda.powi(3)) - c * vdot / a.powi(3);
         assert!(p < 0.0, "the case must pull: {p}");
         let got = plus_x_face_force(&f, 0);
-        let exact = if compression_only { 0.0 } else { p * (lambda * a).powi(2) };
+        let exact = if compression_only {
+            0.0
+        } else {
+            p * (lambda * a).powi(2)
+        };
         println!("expanding (compression only {compression_only}): {got} vs {exact}");
         assert!((got - exact).abs() < 1e-12 * (p * a * a).abs());
     }
@@ -385,7 +409,11 @@ fn hexahedron_tangent_equals_finite_differences_deformed_and_moving() {
     }
     let analytic = f.tangent(0, &k.view());
     let numeric = numerical_tangent(&mut f, 0, &k, 1e-7);
-    compare(&numeric.stiffness, &analytic.stiffness, "hexahedron stiffness");
+    compare(
+        &numeric.stiffness,
+        &analytic.stiffness,
+        "hexahedron stiffness",
+    );
     compare(&numeric.damping, &analytic.damping, "hexahedron damping");
 }
 
@@ -407,7 +435,11 @@ fn cylinder_tangent_equals_finite_differences_tilted_and_moving() {
     k.omega[1] = Vec3::new(-1.0, 3.0, 1.0);
     let analytic = f.tangent(0, &k.view());
     let numeric = numerical_tangent(&mut f, 0, &k, 1e-8);
-    compare(&numeric.stiffness, &analytic.stiffness, "cylinder stiffness");
+    compare(
+        &numeric.stiffness,
+        &analytic.stiffness,
+        "cylinder stiffness",
+    );
     compare(&numeric.damping, &analytic.damping, "cylinder damping");
 }
 

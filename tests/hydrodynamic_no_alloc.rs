@@ -37,7 +37,8 @@ fn column(n: usize) -> Model {
         };
         let lower: Vec<NodeRef> = (0..4).map(|c| mb.node(i, corner(c, 0.005))).collect();
         let upper: Vec<NodeRef> = (0..4).map(|c| mb.node(i + 1, corner(c, 0.01))).collect();
-        let nodes: [NodeRef; 8] = std::array::from_fn(|c| if c < 4 { lower[c] } else { upper[c - 4] });
+        let nodes: [NodeRef; 8] =
+            std::array::from_fn(|c| if c < 4 { lower[c] } else { upper[c - 4] });
         let shape = FluidShape::Hexahedron { nodes };
         let hex = Hydrodynamic {
             id: 2 * i as u32 + 1,
@@ -116,7 +117,11 @@ fn tangent_into_allocates_nothing() {
     let mut cylinder = Tangent::zeros(2);
     let before = mine();
     for i in 0..f.len() {
-        let t = if f.points(i).len() == 8 { &mut hex } else { &mut cylinder };
+        let t = if f.points(i).len() == 8 {
+            &mut hex
+        } else {
+            &mut cylinder
+        };
         f.tangent_into(i, &k.view(), t);
     }
     let n = mine() - before;

@@ -93,7 +93,9 @@ mod tests {
 
     fn linear(compression_only: bool) -> BulkLaw {
         BulkLaw {
-            response: BulkResponse::Linear { bulk_modulus: 2.0e9 },
+            response: BulkResponse::Linear {
+                bulk_modulus: 2.0e9,
+            },
             viscosity: 1.0e4,
             compression_only,
             reference_volume: 1e-6,
@@ -134,7 +136,10 @@ mod tests {
             extrapolation: Extrapolation::Linear,
         };
         let law = BulkLaw {
-            response: BulkResponse::Tabulated { curve: 0, scale: 1e6 },
+            response: BulkResponse::Tabulated {
+                curve: 0,
+                scale: 1e6,
+            },
             viscosity: 0.0,
             compression_only: false,
             reference_volume: 2.0,

@@ -99,7 +99,10 @@ mod tests {
 
     fn tilted(rng: &mut Rng) -> Cylinder {
         Cylinder {
-            c: [0.01 * rng.vec(), Vec3::new(0.0, 0.0, 0.01) + 0.002 * rng.vec()],
+            c: [
+                0.01 * rng.vec(),
+                Vec3::new(0.0, 0.0, 0.01) + 0.002 * rng.vec(),
+            ],
             n: [
                 (Vec3::z() + 0.2 * rng.vec()).normalize(),
                 (Vec3::z() + 0.2 * rng.vec()).normalize(),
@@ -113,7 +116,10 @@ mod tests {
         let part = |i: usize| Vec3::new(dq[i], dq[i + 1], dq[i + 2]);
         Cylinder {
             c: [c.c[0] + part(0), c.c[1] + part(6)],
-            n: [rotation_of(&part(3)) * c.n[0], rotation_of(&part(9)) * c.n[1]],
+            n: [
+                rotation_of(&part(3)) * c.n[0],
+                rotation_of(&part(9)) * c.n[1],
+            ],
             area: c.area,
         }
     }

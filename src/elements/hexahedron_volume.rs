@@ -35,11 +35,7 @@ fn shape_derivatives(g: usize) -> [[f64; 3]; 8] {
     let xi = CORNERS[g].map(|c| c * s);
     let mut d = [[0.0; 3]; 8];
     for (a, c) in CORNERS.iter().enumerate() {
-        let f = [
-            1.0 + xi[0] * c[0],
-            1.0 + xi[1] * c[1],
-            1.0 + xi[2] * c[2],
-        ];
+        let f = [1.0 + xi[0] * c[0], 1.0 + xi[1] * c[1], 1.0 + xi[2] * c[2]];
         d[a] = [
             0.125 * c[0] * f[1] * f[2],
             0.125 * f[0] * c[1] * f[2],
@@ -149,9 +145,9 @@ mod tests {
                 }
             }
         }
-        for a in 0..8 {
-            for b in 0..8 {
-                assert_relative_eq!(h[a][b], h[b][a].transpose(), epsilon = 1e-14);
+        for (a, row) in h.iter().enumerate() {
+            for (b, block) in row.iter().enumerate() {
+                assert_relative_eq!(*block, h[b][a].transpose(), epsilon = 1e-14);
             }
         }
     }
@@ -190,7 +186,11 @@ mod tests {
         let exact = (p[1] - p[0]).dot(&(p[2] - p[0]).cross(&(p[3] - p[0]))) / 6.0;
         assert_relative_eq!(volume_and_gradient(&tet).0, exact, max_relative = 1e-13);
         let (a, b, c) = (0.3, 0.7, 1.1);
-        let bottom = [Vec3::zeros(), Vec3::new(a, 0.0, 0.0), Vec3::new(0.0, b, 0.0)];
+        let bottom = [
+            Vec3::zeros(),
+            Vec3::new(a, 0.0, 0.0),
+            Vec3::new(0.0, b, 0.0),
+        ];
         let top = bottom.map(|q| q + Vec3::new(0.0, 0.0, c));
         let wedge = [
             bottom[0], bottom[1], bottom[2], bottom[2], top[0], top[1], top[2], top[2],

@@ -28,7 +28,10 @@ use crate::model::{FluidShape, Mat3, Model, NodeRef, Vec3};
 enum Shape {
     Hexahedron,
     /// Plate normals at t = 0 and the cross-section area.
-    Cylinder { normals: [Vec3; 2], area: f64 },
+    Cylinder {
+        normals: [Vec3; 2],
+        area: f64,
+    },
 }
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -144,17 +147,17 @@ impl Element {
             area,
         };
         let mut qdot = Vector12::zeros();
-        for (slot, v) in [k.vel[a], k.omega[ba], k.vel[b], k.omega[bb]].iter().enumerate() {
+        for (slot, v) in [k.vel[a], k.omega[ba], k.vel[b], k.omega[bb]]
+            .iter()
+            .enumerate()
+        {
             qdot.fixed_rows_mut::<3>(3 * slot).copy_from(v);
         }
         (c, qdot)
     }
 
     fn hexahedron_points(&self, k: &Kinematics) -> ([Vec3; 8], [Vec3; 8]) {
-        (
-            self.points.map(|p| k.pos[p]),
-            self.points.map(|p| k.vel[p]),
-        )
+        (self.points.map(|p| k.pos[p]), self.points.map(|p| k.vel[p]))
     }
 
     /// Loads, volume, rate and pressure at `k`; returns the dissipated power.
@@ -239,7 +242,11 @@ impl ElementFamily for HydrodynamicFamily {
             // A fluid that had no stiffness (expanded, compression only) and has some
             // now calls for a new estimate.
             if now > then && now > 0.0 {
-                ratio = ratio.max(if then > 0.0 { now / then } else { f64::INFINITY });
+                ratio = ratio.max(if then > 0.0 {
+                    now / then
+                } else {
+                    f64::INFINITY
+                });
             }
         }
         ratio
@@ -292,8 +299,12 @@ impl ElementFamily for HydrodynamicFamily {
                             - p.total * h[a][b]
                             - p.d_rate * g[a] * dr[b].transpose();
                         let cab = -p.d_rate * g[a] * g[b].transpose();
-                        t.stiffness.fixed_view_mut::<3, 3>(6 * a, 6 * b).copy_from(&kab);
-                        t.damping.fixed_view_mut::<3, 3>(6 * a, 6 * b).copy_from(&cab);
+                        t.stiffness
+                            .fixed_view_mut::<3, 3>(6 * a, 6 * b)
+                            .copy_from(&kab);
+                        t.damping
+                            .fixed_view_mut::<3, 3>(6 * a, 6 * b)
+                            .copy_from(&cab);
                     }
                 }
             }
@@ -302,7 +313,8 @@ impl ElementFamily for HydrodynamicFamily {
                 let g = c.volume_and_gradient().1;
                 let m: Matrix12 = c.gradient_derivative();
                 let dr = m.transpose() * qdot;
-                let ks = -p.d_volume * g * g.transpose() - p.total * m - p.d_rate * g * dr.transpose();
+                let ks =
+                    -p.d_volume * g * g.transpose() - p.total * m - p.d_rate * g * dr.transpose();
                 let cs = -p.d_rate * g * g.transpose();
                 t.stiffness.copy_from(&ks);
                 t.damping.copy_from(&cs);

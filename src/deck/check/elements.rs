@@ -417,8 +417,11 @@ fn hydrodynamics(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Vec<Hydrodynami
             }
             RawFluidShape::Hexahedron => {
                 define(&mut ids, h.id, &h.id_loc, (), "E220", "hydrodynamic", sink);
-                let nodes: Vec<Option<NodeRef>> =
-                    h.nodes.iter().map(|(id, loc)| refs.node(*id, loc, sink)).collect();
+                let nodes: Vec<Option<NodeRef>> = h
+                    .nodes
+                    .iter()
+                    .map(|(id, loc)| refs.node(*id, loc, sink))
+                    .collect();
                 let Some(nodes) = nodes.into_iter().collect::<Option<Vec<NodeRef>>>() else {
                     continue;
                 };
@@ -446,7 +449,8 @@ fn hydrodynamics(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Vec<Hydrodynami
         };
         let Some(positions) = positions else { continue };
         let volume = initial_volume_at(&shape, &positions);
-        if !(volume > 0.0) {
+        // Not positive, or not a number (a coordinate or area out of range).
+        if volume.is_nan() || volume <= 0.0 {
             let hint = match shape {
                 FluidShape::Hexahedron { .. } => {
                     "nodes 1-4 counter-clockwise seen from nodes 5-8 (LS-DYNA order), 5-8 above 1-4"
@@ -526,20 +530,24 @@ fn initial_volume_at(shape: &FluidShape, positions: &[Vec3]) -> f64 {
             let x: [Vec3; 8] = std::array::from_fn(|i| positions[i]);
             crate::elements::hexahedron_volume::volume_and_gradient(&x).0
         }
-        FluidShape::Cylinder { normals, area, .. } => crate::elements::cylinder_volume::Cylinder {
-            c: [positions[0], positions[1]],
-            n: *normals,
-            area: *area,
+        FluidShape::Cylinder { normals, area, .. } => {
+            crate::elements::cylinder_volume::Cylinder {
+                c: [positions[0], positions[1]],
+                n: *normals,
+                area: *area,
+            }
+            .volume_and_gradient()
+            .0
         }
-        .volume_and_gradient()
-        .0,
     }
 }
 
 /// One location from the start of `first` to the end of `last` (same card).
 fn span_locs(first: &Loc, last: &Loc) -> Loc {
     Loc {
-        width: (last.column + last.width).saturating_sub(first.column).max(1),
+        width: (last.column + last.width)
+            .saturating_sub(first.column)
+            .max(1),
         field: "N1-N8",
         ..first.clone()
     }

@@ -12,7 +12,10 @@ use super::*;
 pub enum RawFluidShape {
     Hexahedron,
     /// Area and the plates' common normal at t = 0 (None: blank, along N1 -> N2).
-    Cylinder { area: f64, normal: Option<Vec3> },
+    Cylinder {
+        area: f64,
+        normal: Option<Vec3>,
+    },
 }
 
 #[derive(Debug, Clone)]
@@ -81,7 +84,10 @@ fn boundary(
         sink.error(
             "E243",
             &span(&f[3], &f[5], "NX-NZ"),
-            format!("hydrodynamic {}: the plate normal is zero", h.id.unwrap_or(0)),
+            format!(
+                "hydrodynamic {}: the plate normal is zero",
+                h.id.unwrap_or(0)
+            ),
             "a non-zero normal, or NX NY NZ blank for the direction from N1 to N2",
         );
         return None;
@@ -160,7 +166,8 @@ pub(super) fn hydrodynamic(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             Some(c2) => {
                 // Without a readable SHAPE the second card is read as a hexahedron's,
                 // so its field errors are still reported.
-                h.shape = boundary(c2, shape.unwrap_or(1), &mut h, sink).filter(|_| shape.is_some());
+                h.shape =
+                    boundary(c2, shape.unwrap_or(1), &mut h, sink).filter(|_| shape.is_some());
             }
         }
         if !readable {

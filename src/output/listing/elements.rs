@@ -2,7 +2,9 @@
 //! interpreted (nodes as user ids, defaults and free lengths resolved).
 
 use super::super::num::Sci;
-use crate::model::{BulkResponse, DISC_DOF_NAMES, DiscResponse, FluidShape, Model, SectionOrientation};
+use crate::model::{
+    BulkResponse, DISC_DOF_NAMES, DiscResponse, FluidShape, Model, SectionOrientation,
+};
 use nalgebra::{Matrix3, Matrix6};
 use std::io::{self, Write};
 
@@ -182,15 +184,25 @@ pub(super) fn write_elements(w: &mut impl Write, model: &Model) -> io::Result<()
     }
     if !e.hydrodynamics.is_empty() {
         writeln!(w)?;
-        writeln!(w, "  hydrodynamic: {}  (fluid-filled volumes)", e.hydrodynamics.len())?;
+        writeln!(
+            w,
+            "  hydrodynamic: {}  (fluid-filled volumes)",
+            e.hydrodynamics.len()
+        )?;
         for h in &e.hydrodynamics {
-            let nodes: Vec<String> = h.nodes().iter().map(|&n| model.node_id(n).to_string()).collect();
+            let nodes: Vec<String> = h
+                .nodes()
+                .iter()
+                .map(|&n| model.node_id(n).to_string())
+                .collect();
             let shape = match h.shape {
                 FluidShape::Hexahedron { .. } => "hexahedron".to_string(),
                 FluidShape::Cylinder { area, .. } => format!("cylinder area{}", Sci(area)),
             };
             let law = match h.response {
-                BulkResponse::Linear { bulk_modulus } => format!("bulk modulus{}", Sci(bulk_modulus)),
+                BulkResponse::Linear { bulk_modulus } => {
+                    format!("bulk modulus{}", Sci(bulk_modulus))
+                }
                 BulkResponse::Tabulated { curve, scale } => format!(
                     "pressure curve {} scale {}",
                     model.curves[curve].id,
