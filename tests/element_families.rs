@@ -15,7 +15,17 @@ fn every_family_is_built_and_evaluated() {
     let dt = timestep::estimate(&model).used;
     let s = CentralDifference::new(&model, dt);
     let names: Vec<&str> = s.families().iter().map(|f| f.name()).collect();
-    assert_eq!(names, ["beam", "spring6", "disc", "solid3", "muscle"]);
+    assert_eq!(
+        names,
+        [
+            "beam",
+            "spring6",
+            "disc",
+            "solid3",
+            "muscle",
+            "hydrodynamic"
+        ]
+    );
     for f in s.families() {
         assert_eq!(f.len(), 4, "{}", f.name());
     }
@@ -61,7 +71,9 @@ fn element_results_reach_the_csv_and_the_listing() {
     drop(out);
     let csv = std::fs::read_to_string(dir.join("elements.csv")).unwrap();
     let header = csv.lines().next().unwrap();
-    for prefix in ["BM1.", "CS1.", "DS1.", "VL1.", "MU1.", "BM3.", "MU3."] {
+    for prefix in [
+        "BM1.", "CS1.", "DS1.", "VL1.", "MU1.", "HY1.", "BM3.", "MU3.", "HY3.",
+    ] {
         assert!(header.contains(prefix), "{prefix} missing from {header}");
     }
     // Units composed as for every other channel (docs/output-format.md, Units).
@@ -70,6 +82,8 @@ fn element_results_reach_the_csv_and_the_listing() {
         "BM1.torque [N*m]",
         "MU1.rate [m/s]",
         "DS1.flexion [rad]",
+        "HY1.volume [m^3]",
+        "HY1.pressure [N/m^2]",
     ] {
         assert!(header.contains(field), "{field} missing from {header}");
     }

@@ -1,5 +1,5 @@
 //! Every element family reaches the pictures: a chain joined by one element of each of
-//! the five families (hsm::builder::element_chain, ElementKind::All) is run by the solver
+//! the six families (hsm::builder::element_chain, ElementKind::All) is run by the solver
 //! into a version-2 plot file, which lists each family with every element's two ends;
 //! the scene draws one line per element between the right points, and each frame holds
 //! the channels the solver reported (none for a family the solver does not evaluate on
@@ -10,7 +10,7 @@ use hsm::builder::{ElementKind, element_chain};
 use hsm::output::ResultSink;
 use hsm::output::plotfile::{FAMILIES, PlotEnd, PlotWriter, parse_plot_file};
 use hsm::plot::outline::Outlines;
-use hsm::plot::scene::{LineKind, Scene};
+use hsm::plot::scene::{LineKind, Scene, element_edges};
 use std::path::Path;
 
 /// Forwards to a plot writer into memory (the run needs a `&mut dyn ResultSink`).
@@ -50,12 +50,16 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
     let expected: Vec<&str> = FAMILIES.iter().map(|f| f.0).collect();
     assert_eq!(names, expected);
     let e = &model.elements;
-    let model_ends: [Vec<[hsm::model::NodeRef; 2]>; 5] = [
-        e.beams.iter().map(|x| x.nodes).collect(),
-        e.coupled_springs.iter().map(|x| x.nodes).collect(),
-        e.discs.iter().map(|x| x.nodes).collect(),
-        e.viscoelastic_links.iter().map(|x| x.nodes).collect(),
-        e.muscles.iter().map(|x| x.nodes).collect(),
+    let model_ends: [Vec<Vec<hsm::model::NodeRef>>; 6] = [
+        e.beams.iter().map(|x| x.nodes.to_vec()).collect(),
+        e.coupled_springs.iter().map(|x| x.nodes.to_vec()).collect(),
+        e.discs.iter().map(|x| x.nodes.to_vec()).collect(),
+        e.viscoelastic_links
+            .iter()
+            .map(|x| x.nodes.to_vec())
+            .collect(),
+        e.muscles.iter().map(|x| x.nodes.to_vec()).collect(),
+        e.hydrodynamics.iter().map(|x| x.nodes().to_vec()).collect(),
     ];
     let label = |n: hsm::model::NodeRef| match n {
         hsm::model::NodeRef::Primary(b) => PlotEnd::Body(model.bodies[b].id),
@@ -66,7 +70,7 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
         for (el, e) in fam.elements.iter().zip(ends) {
             assert_eq!(
                 el.ends,
-                [label(e[0]), label(e[1])],
+                e.iter().map(|&n| label(n)).collect::<Vec<_>>(),
                 "{} {}",
                 fam.name,
                 el.id
@@ -83,16 +87,18 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
     }
     assert_eq!(plot.frames.len(), 3, "t = 0, 1 ms, 2 ms");
 
-    // The scene: a line per element of each family, between the points the ends name.
+    // The scene: the edges of each element (a line for two points, twelve for a
+    // hexahedron), between the points the ends name.
     let last = plot.frames.last().unwrap();
     let scene = Scene::of_frame(&plot, last, &Outlines::default());
-    for (k, _) in FAMILIES.iter().enumerate() {
+    for (k, fam) in plot.families.iter().enumerate() {
         let n = scene
             .segments
             .iter()
             .filter(|s| s.kind == LineKind::Element(k))
             .count();
-        assert_eq!(n, N, "family {k}");
+        let edges = element_edges(fam.elements[0].ends.len()).len();
+        assert_eq!(n, N * edges, "family {k}");
     }
     let point = |end: PlotEnd| match end {
         PlotEnd::Body(id) => {
@@ -104,11 +110,17 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
         .segments
         .iter()
         .filter(|s| matches!(s.kind, LineKind::Element(_)));
-    let ends = plot
-        .families
-        .iter()
-        .flat_map(|f| f.elements.iter().map(|e| e.ends.clone()));
-    for (s, e) in lines.zip(ends) {
-        assert_eq!((s.a, s.b), (point(e[0]), point(e[1])));
+    let edges = plot.families.iter().flat_map(|f| {
+        f.elements.iter().flat_map(|e| {
+            element_edges(e.ends.len())
+                .into_iter()
+                .map(|(a, b)| (e.ends[a], e.ends[b]))
+        })
+    });
+    let mut n = 0;
+    for (s, (a, b)) in lines.zip(edges) {
+        assert_eq!((s.a, s.b), (point(a), point(b)));
+        n += 1;
     }
+    assert_eq!(n, 5 * N + 12 * N);
 }

@@ -103,6 +103,7 @@ fn element_counts(e: &hsm::model::Elements) -> String {
         (e.discs.len(), "discs"),
         (e.viscoelastic_links.len(), "viscoelastic links"),
         (e.muscles.len(), "muscles"),
+        (e.hydrodynamics.len(), "hydrodynamic elements"),
     ];
     families
         .iter()

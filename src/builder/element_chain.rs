@@ -13,17 +13,19 @@ pub enum ElementKind {
     Disc,
     ViscoelasticLink,
     Muscle,
+    Hydrodynamic,
     /// Every family at once, one element of each between each pair of bodies.
     All,
 }
 
 impl ElementKind {
-    pub const FAMILIES: [ElementKind; 5] = [
+    pub const FAMILIES: [ElementKind; 6] = [
         ElementKind::Beam,
         ElementKind::CoupledSpring,
         ElementKind::Disc,
         ElementKind::ViscoelasticLink,
         ElementKind::Muscle,
+        ElementKind::Hydrodynamic,
     ];
 
     pub fn name(self) -> &'static str {
@@ -33,6 +35,7 @@ impl ElementKind {
             ElementKind::Disc => "disc",
             ElementKind::ViscoelasticLink => "solid3",
             ElementKind::Muscle => "muscle",
+            ElementKind::Hydrodynamic => "hydrodynamic",
             ElementKind::All => "all",
         }
     }
@@ -41,7 +44,8 @@ impl ElementKind {
 /// The peer problem's stack and pulse (`ModelBuilder::vertebra_stack`, `base_half_sine`:
 /// 0.2 kg bodies 20 mm apart, a 4.5 kg head, 15 g for 100 ms at the base); each
 /// pair joined at its centres (beam, links, muscles) or at secondary nodes 5 mm from
-/// the centres (coupled spring, disc) by elements of `kind`. Stiffnesses are of the
+/// the centres (coupled spring, disc) by elements of `kind`; a hydrodynamic nucleus
+/// (hexahedron 10 mm square, 10 mm high, four corners on each body) between them. Stiffnesses are of the
 /// order of a cervical segment's; the time step is left to the estimate.
 pub fn element_chain(n: usize, kind: ElementKind) -> Model {
     let mut mb = ModelBuilder::new(&format!("{} chain N = {n}", kind.name()), 0.1, None);
@@ -138,6 +142,26 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 b2: 50.0,
                 active: None,
                 free_length: length,
+            });
+        }
+        if all || kind == ElementKind::Hydrodynamic {
+            // K A / h = 1e5 N/m axially, C A / h = 1 N s/m.
+            let corner = |c: usize, dz: f64| {
+                let (x, y) = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)][c];
+                Vec3::new(0.005 * x, 0.005 * y, z + dz)
+            };
+            let lower: Vec<NodeRef> = (0..4).map(|c| mb.node(i, corner(c, 0.005))).collect();
+            let upper: Vec<NodeRef> = (0..4).map(|c| mb.node(i + 1, corner(c, 0.015))).collect();
+            let shape = FluidShape::Hexahedron {
+                nodes: std::array::from_fn(|c| if c < 4 { lower[c] } else { upper[c - 4] }),
+            };
+            mb.elements().hydrodynamics.push(Hydrodynamic {
+                id,
+                shape,
+                response: BulkResponse::Linear { bulk_modulus: 1e7 },
+                viscosity: 100.0,
+                compression_only: false,
+                reference_volume: 1e-6,
             });
         }
     }
