@@ -468,3 +468,48 @@ fn serial_and_parallel_evaluation_give_identical_bits() {
     }
     assert!(ps > 0.0);
 }
+
+#[test]
+fn stiffening_is_the_ratio_of_pressure_slopes_and_contact_calls_for_an_estimate() {
+    // A tabulated law of slope 100 then 300 (scale 1e7) on a column: compressed into
+    // the second segment the stiffness has tripled since t = 0. A compression-only
+    // column with V0 below its volume at t = 0 (a gap) has no stiffness then, so
+    // contact is an infinite ratio; after `mark_stiffness` in contact, 1 again.
+    let (height, area) = (0.01, 1e-3);
+    let mut mb = ModelBuilder::new("stiffening", 1.0, None);
+    let curve = mb.curve(&[0.0, 0.01, 0.02], &[0.0, 1.0, 4.0], Extrapolation::Linear);
+    let mut tabulated = column(&mut mb, [1.0; 2], height, area, false);
+    tabulated.response = BulkResponse::Tabulated { curve, scale: 1e7 };
+    let mut gap = tabulated.clone();
+    gap.id = 2;
+    gap.compression_only = true;
+    gap.reference_volume = 0.99 * area * height;
+    mb.elements().hydrodynamics.extend([tabulated, gap]);
+    let model = mb.build();
+    let mut f = HydrodynamicFamily::new(&model, &primary);
+    let mut k = points(&model);
+    k.curves = model.curves.clone();
+    f.evaluate(&k.view());
+    assert_eq!(f.stiffening(), 1.0);
+    // Squeezed by 1.5 %: the first column at c = 0.015 (slope 300), the second at
+    // c = (0.99 - 0.985) / 0.99 > 0 (in contact).
+    k.pos[1].z -= 0.015 * height;
+    f.evaluate(&k.view());
+    assert_eq!(f.stiffening(), f64::INFINITY);
+    f.mark_stiffness();
+    assert_eq!(f.stiffening(), 1.0);
+    // Back to the first segment: softer, no new estimate needed.
+    k.pos[1].z += 0.01 * height;
+    f.evaluate(&k.view());
+    assert_eq!(f.stiffening(), 1.0);
+
+    // Without the gap element the ratio is the slopes' 300 / 100.
+    let mut model = model.clone();
+    model.elements.hydrodynamics.truncate(1);
+    let mut f = HydrodynamicFamily::new(&model, &primary);
+    k.pos[1].z = height * (1.0 - 0.015);
+    f.evaluate(&k.view());
+    let ratio = f.stiffening();
+    println!("stiffening {ratio} vs 3");
+    assert!((ratio - 3.0).abs() < 1e-9);
+}

@@ -264,9 +264,11 @@ impl ElementFamily for HydrodynamicFamily {
 
     fn output(&self, i: usize, out: &mut [f64]) {
         let o = &self.outs[i];
+        let v0 = self.elements[i].law.reference_volume;
         out.copy_from_slice(&[
             o.volume,
-            -o.pressure.compression,
+            // (V - V0) / V0 (not -c, which would print -0 at rest).
+            (o.volume - v0) / v0,
             o.rate,
             o.pressure.total,
             o.pressure.energy,
