@@ -77,7 +77,7 @@ pub fn initial_volume(model: &Model, shape: &FluidShape) -> f64 {
             let c = nodes.map(|n| model.initial_position(n));
             Cylinder {
                 c,
-                n: *normals,
+                n: normals.map(|n| n.normalize()),
                 area: *area,
             }
             .volume_and_gradient()
