@@ -4,10 +4,14 @@
 //! `family::ElementFamily`.
 
 pub mod beam;
+pub mod bulk_law;
 pub mod coupled_spring;
+pub mod cylinder_volume;
 pub mod disc;
 pub mod disc_law;
 pub mod family;
+pub mod hexahedron_volume;
+pub mod hydrodynamic;
 pub mod muscle;
 pub mod muscle_element;
 pub mod relative_motion;
@@ -33,6 +37,7 @@ pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<d
             model, point_of,
         )),
         Box::new(muscle_element::MuscleFamily::new(model, point_of)),
+        Box::new(hydrodynamic::HydrodynamicFamily::new(model, point_of)),
     ];
     families.into_iter().filter(|f| !f.is_empty()).collect()
 }
