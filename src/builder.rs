@@ -123,6 +123,42 @@ impl ModelBuilder {
         &mut self.model.elements
     }
 
+    /// Adds an elastic surface on the patch of `patch` nodes (one body; 3 for a plane or
+    /// triangle, 4 for a quadrilateral), without friction; returns its index (its id is
+    /// index + 1).
+    pub fn surface(
+        &mut self,
+        shape: PatchShape,
+        patch: &[NodeRef],
+        law: PenetrationLaw,
+        damping: f64,
+    ) -> usize {
+        let s = &mut self.model.elements.surfaces;
+        s.push(Surface {
+            id: s.len() as u32 + 1,
+            shape,
+            patch: patch.to_vec(),
+            reversed: false,
+            law,
+            damping,
+            friction: 0.0,
+            stick_velocity: DEFAULT_STICK_VELOCITY,
+        });
+        s.len() - 1
+    }
+
+    /// Adds a contact pair of `node` against surface `surface`; returns its index (its
+    /// id is index + 1).
+    pub fn contact(&mut self, surface: usize, node: NodeRef) -> usize {
+        let c = &mut self.model.elements.contacts;
+        c.push(Contact {
+            id: c.len() as u32 + 1,
+            surface,
+            node,
+        });
+        c.len() - 1
+    }
+
     /// The model built so far (positions, for elements defined from the geometry).
     pub fn model(&self) -> &Model {
         &self.model

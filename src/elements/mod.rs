@@ -4,6 +4,7 @@
 //! `family::ElementFamily`.
 
 pub mod beam;
+pub mod contact_law;
 pub mod coupled_spring;
 pub mod disc;
 pub mod disc_law;
@@ -13,6 +14,8 @@ pub mod muscle_element;
 pub mod relative_motion;
 pub mod relaxation;
 pub mod spring;
+pub mod surface;
+pub mod surface_patch;
 #[cfg(test)]
 mod test_rng;
 pub mod three_parameter;
@@ -33,6 +36,7 @@ pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<d
             model, point_of,
         )),
         Box::new(muscle_element::MuscleFamily::new(model, point_of)),
+        Box::new(surface::SurfaceFamily::new(model, point_of)),
     ];
     families.into_iter().filter(|f| !f.is_empty()).collect()
 }

@@ -13,6 +13,10 @@ pub struct Elements {
     pub discs: Vec<Disc>,
     pub viscoelastic_links: Vec<ViscoelasticLink>,
     pub muscles: Vec<Muscle>,
+    /// Elastic surfaces (patches) and the contact pairs that may touch them; each
+    /// contact pair is one element.
+    pub surfaces: Vec<Surface>,
+    pub contacts: Vec<Contact>,
 }
 
 impl Elements {
@@ -22,6 +26,7 @@ impl Elements {
             && self.discs.is_empty()
             && self.viscoelastic_links.is_empty()
             && self.muscles.is_empty()
+            && self.contacts.is_empty()
     }
 
     pub fn len(&self) -> usize {
@@ -30,6 +35,7 @@ impl Elements {
             + self.discs.len()
             + self.viscoelastic_links.len()
             + self.muscles.len()
+            + self.contacts.len()
     }
 }
 
@@ -182,4 +188,71 @@ pub struct Muscle {
     pub active: Option<TimeFunction>,
     /// Rest length (resolved from the geometry when the card leaves it blank).
     pub free_length: f64,
+}
+
+/// The shape of an elastic surface's patch, given by nodes on one body.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PatchShape {
+    /// Infinite plane through three nodes.
+    Plane,
+    /// The triangle of three nodes.
+    Triangle,
+    /// The planar, convex quadrilateral of four nodes (in order around it), taken as
+    /// the triangles (1, 2, 3) and (1, 3, 4).
+    Quadrilateral,
+}
+
+impl PatchShape {
+    /// Number of nodes that define the patch.
+    pub fn nodes(self) -> usize {
+        match self {
+            PatchShape::Plane | PatchShape::Triangle => 3,
+            PatchShape::Quadrilateral => 4,
+        }
+    }
+}
+
+/// Normal force of a contact as a function of the penetration d > 0 (before damping).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PenetrationLaw {
+    /// N = k d (force per length).
+    Linear { stiffness: f64 },
+    /// N = scale * curve(d) (the curve's values at d <= 0 are not used).
+    Tabulated { curve: usize, scale: f64 },
+}
+
+/// An elastic surface: a rigid patch on the body of its nodes, front side where the
+/// normal n = (x2 - x1) x (x3 - x1) points (reversed with `reversed`; for a
+/// quadrilateral n = (x3 - x1) x (x4 - x2), the same side for a planar one). A
+/// contact node behind the front plane and over the patch is pushed out along n by
+/// N = law(d) + c d' (clipped at zero: the surface never pulls), with Coulomb friction
+/// mu N against its slip velocity, regularised below `stick_velocity`
+/// (docs/sections/contact.md).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Surface {
+    pub id: u32,
+    pub shape: PatchShape,
+    /// `shape.nodes()` nodes, all on one body.
+    pub patch: Vec<NodeRef>,
+    pub reversed: bool,
+    pub law: PenetrationLaw,
+    /// Damping c on the penetration rate (force per velocity). Default 0.
+    pub damping: f64,
+    /// Coulomb friction coefficient mu (dimensionless). Default 0.
+    pub friction: f64,
+    /// Slip speed v_s below which friction is viscous, mu N v_t / v_s (velocity, > 0).
+    /// Default 1e-3 in the user's units (1 mm/s in m and s or in mm and ms).
+    pub stick_velocity: f64,
+}
+
+/// Default slip speed of the friction's regularised stick zone.
+pub const DEFAULT_STICK_VELOCITY: f64 = 1e-3;
+
+/// One contact pair: a node (on another body than the patch) that may touch a surface.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Contact {
+    pub id: u32,
+    /// Index into `Elements::surfaces`.
+    pub surface: usize,
+    pub node: NodeRef,
 }

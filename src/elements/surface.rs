@@ -1,0 +1,386 @@
+//! Elastic surfaces (deck name "surface", channels "SF<id>.<name>"): each contact pair
+//! (a node that may touch a rigid patch) is one two-point element [contact node, patch
+//! anchor], the anchor being the patch's first node. The force F on the node
+//! (`contact_law`) acts as -F on the anchor with the couple (p - a) x (-F) of its arm,
+//! so forces and moments balance exactly. Stateless: friction is regularised by
+//! velocity.
+//!
+//! Energy: the penetration law's integral while a node penetrates the patch; the damper
+//! and friction dissipate (N - law(d)) d' - f_t . v_t, which `evaluate` returns. The
+//! only state is each pair's dissipated energy (an output channel: the trapezoid of
+//! that power over each step, committed once per step).
+//!
+//! Tangent: exact (dual numbers through the same kernel) while a pair carries force.
+//! A pair that carries none reports its closing tangent instead, k0 w w^T and c w w^T
+//! with w the loads per unit normal force at zero penetration and k0 the law's largest
+//! stiffness, so that the critical time step covers a contact before it closes
+//! (docs/sections/contact.md).
+
+use super::beam::dual::{Dual, Real};
+use super::contact_law::{
+    ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy, law_max_stiffness,
+};
+use super::family::{
+    Channel, ElementFamily, EndLoads, Kinematics, Matrix12, Quantity, Tangent, channel,
+    for_each_element,
+};
+use super::surface_patch::Patch;
+use crate::model::{Curve, Model, NodeRef, Vec3};
+use nalgebra::{SVector, Vector3};
+
+#[derive(Debug, Clone, Copy)]
+struct Pair {
+    id: u32,
+    /// [contact node, patch anchor].
+    points: [usize; 2],
+    patch: usize,
+    law: ContactLaw,
+    /// The law's largest stiffness, for the closing tangent.
+    closing: f64,
+}
+
+/// Energy a pair has dissipated and its power, at the last committed state.
+#[derive(Debug, Clone, Copy, Default)]
+struct Dissipation {
+    energy: f64,
+    power: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct PairOut {
+    contact: ContactForce<f64>,
+    /// Couple on the anchor.
+    couple: Vec3,
+    energy: f64,
+    /// Dissipated power and energy (trapezoid over the step from the committed state).
+    trial: Dissipation,
+}
+
+impl Default for PairOut {
+    fn default() -> Self {
+        let zeros = Vec3::zeros();
+        PairOut {
+            contact: ContactForce {
+                regime: Regime::Open,
+                gap: 0.0,
+                rate: 0.0,
+                elastic: 0.0,
+                slope: 0.0,
+                normal: 0.0,
+                slip: zeros,
+                friction: zeros,
+                force: zeros,
+            },
+            couple: zeros,
+            energy: 0.0,
+            trial: Dissipation::default(),
+        }
+    }
+}
+
+const CHANNELS: [Channel; 8] = [
+    channel("gap", Quantity::Length),
+    channel("penetration", Quantity::Length),
+    channel("penetration_rate", Quantity::Velocity),
+    channel("normal_force", Quantity::Force),
+    channel("friction_force", Quantity::Force),
+    channel("slip_velocity", Quantity::Velocity),
+    channel("energy", Quantity::Energy),
+    channel("dissipated", Quantity::Energy),
+];
+
+pub struct SurfaceFamily {
+    patches: Vec<Patch>,
+    pairs: Vec<Pair>,
+    committed: Vec<Dissipation>,
+    out: Vec<PairOut>,
+    /// Each pair's normal stiffness and friction damping when `mark_stiffness` was last
+    /// called (for `stiffening`).
+    reference: Vec<[f64; 2]>,
+    energy: f64,
+}
+
+impl SurfaceFamily {
+    pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
+        let e = &model.elements;
+        let patches: Vec<Patch> = e
+            .surfaces
+            .iter()
+            .map(|s| {
+                let v: Vec<Vec3> = s.patch.iter().map(|&n| model.initial_position(n)).collect();
+                Patch::new(s.shape, &v, s.reversed)
+            })
+            .collect();
+        let pairs: Vec<Pair> = e
+            .contacts
+            .iter()
+            .map(|c| {
+                let s = &e.surfaces[c.surface];
+                Pair {
+                    id: c.id,
+                    points: [point_of(c.node), point_of(s.patch[0])],
+                    patch: c.surface,
+                    law: ContactLaw {
+                        law: s.law,
+                        damping: s.damping,
+                        friction: s.friction,
+                        stick_velocity: s.stick_velocity,
+                    },
+                    closing: law_max_stiffness(&s.law, &model.curves),
+                }
+            })
+            .collect();
+        let n = pairs.len();
+        SurfaceFamily {
+            reference: pairs.iter().map(|p| [p.closing, 0.0]).collect(),
+            patches,
+            pairs,
+            committed: vec![Dissipation::default(); n],
+            out: vec![PairOut::default(); n],
+            energy: 0.0,
+        }
+    }
+}
+
+/// The pair's motion at `k` as plain numbers.
+fn motion(k: &Kinematics, pair: &Pair, patch: &Patch) -> (PairMotion<f64>, bool) {
+    let [node, anchor] = pair.points;
+    let b = k.point_body[anchor] as usize;
+    let turn = &k.turn[b];
+    let n = patch.current_normal(turn);
+    let m = PairMotion::new(
+        k.pos[node],
+        k.vel[node],
+        k.pos[anchor],
+        k.vel[anchor],
+        k.omega[b],
+        n,
+    );
+    let covered = patch.covers(&(turn.transpose() * m.r));
+    (m, covered)
+}
+
+/// One pair's evaluation; returns its dissipated power.
+fn evaluate_pair(
+    k: &Kinematics,
+    pair: &Pair,
+    patch: &Patch,
+    committed: &Dissipation,
+    out: &mut PairOut,
+) -> f64 {
+    let (m, covered) = motion(k, pair, patch);
+    let c = contact_force(&pair.law, k.curves, &m, covered);
+    let energy = if c.regime == Regime::Open {
+        0.0
+    } else {
+        law_energy(&pair.law.law, k.curves, -c.gap)
+    };
+    let power = (c.normal - c.elastic) * c.rate - c.friction.dot(&c.slip);
+    *out = PairOut {
+        contact: c,
+        couple: -m.r.cross(&c.force),
+        energy,
+        trial: Dissipation {
+            energy: committed.energy + 0.5 * (committed.power + power) * k.dt,
+            power,
+        },
+    };
+    power
+}
+
+/// Loads [f_node, 0, -f, -(r x f)] of a pair's force f at arm r, as a 12-vector.
+fn loads_vector<R: Real>(r: &Vector3<R>, f: &Vector3<R>) -> SVector<R, 12> {
+    let mut v = SVector::<R, 12>::from_element(R::zero());
+    let couple = -r.cross(f);
+    for d in 0..3 {
+        v[d] = f[d];
+        v[6 + d] = -f[d];
+        v[9 + d] = couple[d];
+    }
+    v
+}
+
+/// Exact tangent of a pair that carries force: the kernel on duals, one column per
+/// seeded direction of [x_p, theta_p, x_a, theta_a] and of their rates.
+fn exact_tangent(
+    law: &ContactLaw,
+    curves: &[Curve],
+    m: &PairMotion<f64>,
+    p: &Vec3,
+    a: &Vec3,
+    v: [&Vec3; 3],
+) -> Tangent {
+    let constant = |x: &Vec3| x.map(|c| Dual::new(c, 0.0));
+    let [v_p, v_a, omega] = v;
+    let mut stiffness = Matrix12::zeros();
+    let mut damping = Matrix12::zeros();
+    for velocity in [false, true] {
+        for col in 0..12 {
+            let (block, c) = (col / 3, col % 3);
+            // The node's body rotation does not move the node or its velocity.
+            if block == 1 {
+                continue;
+            }
+            let (mut dp, mut da) = (constant(p), constant(a));
+            let (mut dvp, mut dva, mut dw) = (constant(v_p), constant(v_a), constant(omega));
+            let mut dn = constant(&m.n);
+            match (velocity, block) {
+                (false, 0) => dp[c].eps = 1.0,
+                (false, 2) => da[c].eps = 1.0,
+                (false, _) => {
+                    // R -> exp(theta) R turns the normal: dn = e_c x n.
+                    let turned = Vec3::ith(c, 1.0).cross(&m.n);
+                    for d in 0..3 {
+                        dn[d].eps = turned[d];
+                    }
+                }
+                (true, 0) => dvp[c].eps = 1.0,
+                (true, 2) => dva[c].eps = 1.0,
+                (true, _) => dw[c].eps = 1.0,
+            }
+            let dm = PairMotion::new(dp, dvp, da, dva, dw, dn);
+            let f = contact_force(law, curves, &dm, true);
+            let column = -loads_vector(&dm.r, &f.force).map(|z| z.eps);
+            let target = if velocity {
+                &mut damping
+            } else {
+                &mut stiffness
+            };
+            target.set_column(col, &column);
+        }
+    }
+    Tangent { stiffness, damping }
+}
+
+/// Closing tangent k0 w w^T, c w w^T: w the loads of a unit normal force at the
+/// node's place (minus the derivative of the penetration).
+fn closing_tangent(k0: f64, c: f64, m: &PairMotion<f64>) -> Tangent {
+    let w = loads_vector(&m.r, &m.n);
+    let ww = w * w.transpose();
+    Tangent {
+        stiffness: k0 * ww,
+        damping: c * ww,
+    }
+}
+
+/// A pair's normal stiffness and friction damping at its last evaluation (the closing
+/// stiffness when open), for `stiffening`.
+fn measures(pair: &Pair, out: &PairOut) -> [f64; 2] {
+    let c = &out.contact;
+    match c.regime {
+        Regime::Stick | Regime::Slip => {
+            let speed = c.slip.norm().max(pair.law.stick_velocity);
+            [c.slope.max(0.0), pair.law.friction * c.normal / speed]
+        }
+        _ => [pair.closing, 0.0],
+    }
+}
+
+impl ElementFamily for SurfaceFamily {
+    fn name(&self) -> &'static str {
+        "surface"
+    }
+    fn prefix(&self) -> &'static str {
+        "SF"
+    }
+    fn len(&self) -> usize {
+        self.pairs.len()
+    }
+    fn id(&self, i: usize) -> u32 {
+        self.pairs[i].id
+    }
+    fn points(&self, i: usize) -> [usize; 2] {
+        self.pairs[i].points
+    }
+
+    fn evaluate(&mut self, k: &Kinematics) -> f64 {
+        let (patches, committed) = (&self.patches, &self.committed);
+        let power = for_each_element(k.parallel, &self.pairs, &mut self.out, |i, p, out| {
+            evaluate_pair(k, p, &patches[p.patch], &committed[i], out)
+        });
+        self.energy = self.out.iter().map(|o| o.energy).sum();
+        power
+    }
+
+    fn loads(&self, i: usize) -> EndLoads {
+        let o = &self.out[i];
+        EndLoads {
+            force: [o.contact.force, -o.contact.force],
+            moment: [Vec3::zeros(), o.couple],
+        }
+    }
+
+    fn commit(&mut self) {
+        for (c, o) in self.committed.iter_mut().zip(&self.out) {
+            *c = o.trial;
+        }
+    }
+
+    fn energy(&self) -> f64 {
+        self.energy
+    }
+
+    fn stiffening(&self) -> f64 {
+        let mut worst: f64 = 1.0;
+        for ((p, o), r) in self.pairs.iter().zip(&self.out).zip(&self.reference) {
+            let now = measures(p, o);
+            for (x, x0) in now.iter().zip(r) {
+                if *x > 0.0 {
+                    worst = worst.max(if *x0 > 0.0 { x / x0 } else { f64::INFINITY });
+                }
+            }
+        }
+        worst
+    }
+
+    fn mark_stiffness(&mut self) {
+        for ((p, o), r) in self
+            .pairs
+            .iter()
+            .zip(&self.out)
+            .zip(self.reference.iter_mut())
+        {
+            *r = measures(p, o);
+        }
+    }
+
+    fn channels(&self) -> &'static [Channel] {
+        &CHANNELS
+    }
+
+    fn output(&self, i: usize, out: &mut [f64]) {
+        let o = &self.out[i];
+        let c = &o.contact;
+        let penetration = if c.regime == Regime::Open {
+            0.0
+        } else {
+            -c.gap
+        };
+        out.copy_from_slice(&[
+            c.gap,
+            penetration,
+            c.rate,
+            c.normal,
+            c.friction.norm(),
+            c.slip.norm(),
+            o.energy,
+            o.trial.energy,
+        ]);
+    }
+
+    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+        let pair = &self.pairs[i];
+        let patch = &self.patches[pair.patch];
+        let (m, covered) = motion(k, pair, patch);
+        let c = contact_force(&pair.law, k.curves, &m, covered);
+        match c.regime {
+            Regime::Stick | Regime::Slip => {
+                let [node, anchor] = pair.points;
+                let b = k.point_body[anchor] as usize;
+                let v = [&k.vel[node], &k.vel[anchor], &k.omega[b]];
+                exact_tangent(&pair.law, k.curves, &m, &k.pos[node], &k.pos[anchor], v)
+            }
+            Regime::Open | Regime::Clipped => closing_tangent(pair.closing, pair.law.damping, &m),
+        }
+    }
+}

@@ -1,0 +1,174 @@
+//! Elastic surfaces (issue 4, part 2) through the time loop, against closed forms:
+//! - a ball dropped from h onto a plane, undamped: the linear contact conserves energy,
+//!   the ball bounces back to h, and its deepest penetration solves
+//!   m g (h + d) = k d^2 / 2;
+//! - the same contact with damping c = 2 zeta sqrt(k m), without gravity: the exit
+//!   speed is e v0 with the restitution of the linear contact oscillator whose force is
+//!   clipped at zero (Schwager & Poeschel 2007):
+//!   e = exp(-zeta / sqrt(1 - zeta^2) * atan2(2 zeta sqrt(1 - zeta^2), 2 zeta^2 - 1)),
+//!   and the energy m v0^2 (1 - e^2) / 2 is dissipated;
+//! - a block sliding on a plane with Coulomb friction mu stops after v0^2 / (2 mu g);
+//!   with the velocity regularisation below v_s the exact distance of hsm's law is
+//!   (v0^2 + v_s^2) / (2 mu g) (the last v_s decays exponentially with time constant
+//!   v_s / (mu g));
+//! - a mass resting on the contact spring has the critical step 2 / sqrt(k / m), open or
+//!   closed (the closing tangent).
+
+use hsm::builder::ModelBuilder;
+use hsm::model::{Mat3, NodeRef, PatchShape, PenetrationLaw, Vec3};
+use hsm::solver::{CentralDifference, timestep};
+
+const K: f64 = 1.0e5;
+const M: f64 = 1.0;
+const G: f64 = 9.81;
+
+/// A fixed ground (body 0) with the plane z = 0 through three of its nodes, normal +z,
+/// and a ball (body 1, mass M) at `z` whose centre is the contact node.
+fn ground_and_ball(end: f64, dt: f64, z: f64, damping: f64) -> ModelBuilder {
+    let mut mb = ModelBuilder::new("drop", end, Some(dt));
+    let ground = mb.body(Vec3::new(0.0, 0.0, -0.5), 100.0, Mat3::identity());
+    mb.model.bodies[ground].fixed = [true; 6];
+    mb.body(Vec3::new(0.0, 0.0, z), M, Mat3::identity() * 1e-3);
+    let patch = [
+        mb.node(ground, Vec3::new(-1.0, -1.0, 0.0)),
+        mb.node(ground, Vec3::new(1.0, -1.0, 0.0)),
+        mb.node(ground, Vec3::new(-1.0, 1.0, 0.0)),
+    ];
+    let law = PenetrationLaw::Linear { stiffness: K };
+    let s = mb.surface(PatchShape::Plane, &patch, law, damping);
+    mb.contact(s, NodeRef::Primary(1));
+    mb
+}
+
+#[test]
+fn ball_dropped_on_a_plane_undamped_bounces_back_to_its_height() {
+    let h = 0.05;
+    let dt = 1e-5;
+    let mut mb = ground_and_ball(0.25, dt, h, 0.0);
+    mb.model.solution.gravity = Vec3::new(0.0, 0.0, -G);
+    let model = mb.build();
+    let mut s = CentralDifference::new(&model, dt);
+    let (mut deepest, mut apex, mut bounced, mut worst_balance) = (0.0f64, f64::MIN, false, 0.0f64);
+    let e0 = M * G * h;
+    while s.time() < 0.24 {
+        s.step();
+        let z = s.x[1].z;
+        deepest = deepest.max(-z);
+        if z < 0.0 {
+            bounced = true;
+        }
+        if bounced && z > 0.0 {
+            apex = apex.max(z);
+        }
+        worst_balance = worst_balance.max(s.energies().balance_error.abs() / e0);
+    }
+    // The fall takes 0.101 s, the contact 10 ms: the apex is reached at ~0.21 s.
+    let exact_depth = (M * G + ((M * G).powi(2) + 2.0 * K * M * G * h).sqrt()) / K;
+    let depth_error = (deepest - exact_depth).abs() / exact_depth;
+    let apex_error = (apex - h).abs() / h;
+    eprintln!(
+        "drop: depth {deepest:.6e} vs {exact_depth:.6e} ({depth_error:.2e}), apex {apex:.6e} vs {h} \
+         ({apex_error:.2e}), energy balance {worst_balance:.2e} of m g h"
+    );
+    assert!(depth_error < 1e-3, "depth error {depth_error:e}");
+    assert!(apex_error < 1e-3, "apex error {apex_error:e}");
+    assert!(worst_balance < 1e-3, "balance {worst_balance:e}");
+}
+
+/// Restitution of the linear contact oscillator whose total force is clipped at zero.
+fn clipped_restitution(zeta: f64) -> f64 {
+    let w = (1.0 - zeta * zeta).sqrt();
+    (-zeta / w * (2.0 * zeta * w).atan2(2.0 * zeta * zeta - 1.0)).exp()
+}
+
+#[test]
+fn damped_impact_restitution_matches_the_clipped_linear_oscillator() {
+    let v0 = 1.0;
+    let dt = 2e-6;
+    for zeta in [0.05, 0.2, 0.5] {
+        let c = 2.0 * zeta * (K * M).sqrt();
+        let mut mb = ground_and_ball(0.02, dt, 0.002, c);
+        mb.model.bodies[1].velocity = Vec3::new(0.0, 0.0, -v0);
+        let model = mb.build();
+        let mut s = CentralDifference::new(&model, dt);
+        // 2 ms of flight, at most pi / omega = 10 ms of contact.
+        while s.time() < 0.016 {
+            s.step();
+        }
+        assert!(s.x[1].z > 0.0, "still in contact");
+        let e = s.v[1].z / v0;
+        let exact = clipped_restitution(zeta);
+        let energy = s.energies();
+        let dissipated = 0.5 * M * v0 * v0 * (1.0 - exact * exact);
+        eprintln!(
+            "zeta {zeta}: e = {e:.6} vs {exact:.6} ({:.2e}); dissipated {:.6e} vs {dissipated:.6e}",
+            (e - exact).abs(),
+            energy.damping
+        );
+        assert!(
+            (e - exact).abs() < 5e-4 * exact,
+            "zeta {zeta}: {e} vs {exact}"
+        );
+        assert!((energy.damping - dissipated).abs() < 5e-4 * dissipated);
+        assert!(energy.balance_error.abs() < 1e-4 * 0.5 * M * v0 * v0);
+    }
+}
+
+#[test]
+fn block_sliding_with_friction_stops_after_v_squared_over_2_mu_g() {
+    let (v0, mu, vs) = (1.0, 0.4, 1e-3);
+    let dt = 1e-5;
+    // Resting on the contact spring at its static penetration: N = m g from the start.
+    let mut mb = ground_and_ball(0.3, dt, -M * G / K, 0.0);
+    mb.model.solution.gravity = Vec3::new(0.0, 0.0, -G);
+    mb.model.bodies[1].velocity = Vec3::new(v0, 0.0, 0.0);
+    mb.elements().surfaces[0].friction = mu;
+    mb.elements().surfaces[0].stick_velocity = vs;
+    let model = mb.build();
+    let mut s = CentralDifference::new(&model, dt);
+    // v0 / (mu g) = 0.255 s to slow to v_s, then 100 time constants of 0.25 ms.
+    while s.time() < 0.28 {
+        s.step();
+    }
+    let distance = s.x[1].x;
+    let regularised = (v0 * v0 + vs * vs) / (2.0 * mu * G);
+    let coulomb = v0 * v0 / (2.0 * mu * G);
+    let err_reg = (distance - regularised).abs() / regularised;
+    let err_coulomb = (distance - coulomb).abs() / coulomb;
+    let e = s.energies();
+    eprintln!(
+        "slide: {distance:.8} vs regularised {regularised:.8} ({err_reg:.2e}), Coulomb {coulomb:.8} \
+         ({err_coulomb:.2e}); speed left {:.2e}; dissipated {:.6e} of {:.6e}; normal bounce {:.2e}",
+        s.v[1].x,
+        e.damping,
+        0.5 * M * v0 * v0,
+        (s.x[1].z + M * G / K).abs()
+    );
+    assert!(err_reg < 1e-5, "{err_reg:e}");
+    // The regularisation's own error v_s^2 / v0^2 = 1e-6, within the tolerance.
+    assert!(err_coulomb < 1e-5, "{err_coulomb:e}");
+    assert!(s.v[1].x.abs() < 1e-6);
+    assert!((e.damping - 0.5 * M * v0 * v0).abs() < 1e-4 * 0.5 * M * v0 * v0);
+}
+
+#[test]
+fn critical_step_of_a_mass_on_a_contact_spring_is_2_over_omega_open_or_closed() {
+    let exact = 2.0 / (K / M).sqrt();
+    for z in [-M * G / K, 0.01] {
+        let mut mb = ground_and_ball(0.01, 1e-5, z, 0.0);
+        mb.model.solution.dt = None;
+        let model = mb.build();
+        let est = timestep::estimate(&model);
+        eprintln!(
+            "z = {z}: element {:.12e}, system {:.12e}, exact {exact:.12e}",
+            est.element, est.system
+        );
+        assert!(
+            (est.element - exact).abs() < 1e-9 * exact,
+            "{}",
+            est.element
+        );
+        assert!((est.system - exact).abs() < 1e-6 * exact, "{}", est.system);
+        assert_eq!(est.limiting_family, Some(("surface", 1)));
+    }
+}
