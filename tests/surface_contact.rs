@@ -11,8 +11,8 @@
 //!   with the velocity regularisation below v_s the exact distance of hsm's law is
 //!   (v0^2 + v_s^2) / (2 mu g) (the last v_s decays exponentially with time constant
 //!   v_s / (mu g));
-//! - a mass resting on the contact spring has the critical step 2 / sqrt(k / m), open or
-//!   closed (the closing tangent).
+//! - a mass resting on the contact spring has the critical step 2 / sqrt(k / m); an open
+//!   contact limits nothing (its tangent is zero until it closes).
 
 use hsm::builder::ModelBuilder;
 use hsm::model::{Mat3, NodeRef, PatchShape, PenetrationLaw, Vec3};
@@ -152,23 +152,26 @@ fn block_sliding_with_friction_stops_after_v_squared_over_2_mu_g() {
 }
 
 #[test]
-fn critical_step_of_a_mass_on_a_contact_spring_is_2_over_omega_open_or_closed() {
+fn critical_step_of_a_mass_on_a_contact_spring_is_2_over_omega() {
     let exact = 2.0 / (K / M).sqrt();
-    for z in [-M * G / K, 0.01] {
-        let mut mb = ground_and_ball(0.01, 1e-5, z, 0.0);
-        mb.model.solution.dt = None;
-        let model = mb.build();
-        let est = timestep::estimate(&model);
-        eprintln!(
-            "z = {z}: element {:.12e}, system {:.12e}, exact {exact:.12e}",
-            est.element, est.system
-        );
-        assert!(
-            (est.element - exact).abs() < 1e-9 * exact,
-            "{}",
-            est.element
-        );
-        assert!((est.system - exact).abs() < 1e-6 * exact, "{}", est.system);
-        assert_eq!(est.limiting_family, Some(("surface", 1)));
-    }
+    let mut mb = ground_and_ball(0.01, 1e-5, -M * G / K, 0.0);
+    mb.model.solution.dt = None;
+    let est = timestep::estimate(&mb.build());
+    eprintln!(
+        "closed: element {:.12e}, system {:.12e}, exact {exact:.12e}",
+        est.element, est.system
+    );
+    assert!(
+        (est.element - exact).abs() < 1e-9 * exact,
+        "{}",
+        est.element
+    );
+    assert!((est.system - exact).abs() < 1e-6 * exact, "{}", est.system);
+    assert_eq!(est.limiting_family, Some(("surface", 1)));
+    // In front of the plane the contact carries nothing and limits nothing.
+    let mut mb = ground_and_ball(0.01, 1e-5, 0.01, 0.0);
+    mb.model.solution.dt = None;
+    let est = timestep::estimate(&mb.build());
+    assert_eq!(est.element, f64::INFINITY);
+    assert_eq!(est.limiting_family, None);
 }

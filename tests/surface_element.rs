@@ -85,8 +85,8 @@ fn move_body(k: &mut KinematicsBuffers, b: u32, centre: Vec3, r: &Mat3, t: Vec3,
 }
 
 fn relative_error(analytic: &Tangent, numeric: &Tangent) -> (f64, f64) {
-    let ek = (analytic.stiffness - numeric.stiffness).norm() / analytic.stiffness.norm();
-    let ec = (analytic.damping - numeric.damping).norm() / analytic.damping.norm().max(1e-300);
+    let ek = (&analytic.stiffness - &numeric.stiffness).norm() / analytic.stiffness.norm();
+    let ec = (&analytic.damping - &numeric.damping).norm() / analytic.damping.norm().max(1e-300);
     (ek, ec)
 }
 
@@ -118,7 +118,7 @@ fn tangent_case(
     );
     // The node: over the patch, 1 cm deep, slipping along the patch and approaching.
     let n = q * Vec3::z();
-    let [node, a] = f.points(0);
+    let [node, a] = [f.points(0)[0], f.points(0)[1]];
     let anchor = k.pos[a];
     k.pos[node] = anchor + q * contact;
     let patch_velocity = k.vel[a] + k.omega[0].cross(&(k.pos[node] - anchor));
@@ -153,7 +153,7 @@ fn tangent_matches_finite_differences_normal_slip_stick_and_tabulated() {
     eprintln!("slipping: stiffness {ek:.2e}, damping {ec:.2e}");
     assert!(ek < 1e-6 && ec < 1e-6);
     // Slipping friction is not symmetric: the tangent is not a spring's.
-    assert!((t.stiffness - t.stiffness.transpose()).norm() > 1e-3 * t.stiffness.norm());
+    assert!((&t.stiffness - t.stiffness.transpose()).norm() > 1e-3 * t.stiffness.norm());
     let (ek, ec, _) = tangent_case(linear, 0.5, 1.0, 0.3, &[]);
     eprintln!("stick zone: stiffness {ek:.2e}, damping {ec:.2e}");
     assert!(ek < 1e-6 && ec < 1e-6);
@@ -204,7 +204,7 @@ fn loads_balance_and_vanish_in_front_of_and_beside_the_patch() {
             PatchShape::Triangle => i == 0,
         };
         for i in 0..contacts.len() {
-            let loads = f.loads(i);
+            let loads = f.end_loads(i);
             if expect_inside(i) {
                 // Damping 30 on the approach 0.3 adds to k d.
                 let n = K * d + 30.0 * 0.3;
@@ -233,7 +233,7 @@ fn contact_is_found_for_every_orientation_of_the_patch() {
     let reference = model(PatchShape::Triangle, &Mat3::identity(), &contacts, law);
     let (mut f0, k0) = family_and_state(&reference);
     f0.evaluate(&k0.view());
-    let f_ref = f0.loads(0).force[0];
+    let f_ref = f0.end_loads(0).force[0];
     assert!((f_ref - K * 0.003 * Vec3::z()).norm() < 1e-12 * K * 0.003);
     let mut rng = Rng(17);
     let mut worst = 0.0f64;
@@ -258,8 +258,8 @@ fn contact_is_found_for_every_orientation_of_the_patch() {
         }
         fb.evaluate(&kb.view());
         for f in [&fa, &fb] {
-            worst = worst.max((f.loads(0).force[0] - q * f_ref).norm() / f_ref.norm());
-            assert_eq!(f.loads(1).force[0], Vec3::zeros());
+            worst = worst.max((f.end_loads(0).force[0] - q * f_ref).norm() / f_ref.norm());
+            assert_eq!(f.end_loads(1).force[0], Vec3::zeros());
         }
     }
     eprintln!("orientations: worst force error {worst:.2e} of k d");
@@ -298,7 +298,7 @@ fn serial_and_parallel_evaluation_give_the_same_bits_and_allocate_nothing() {
     );
     k.dt = 1e-5;
     let serial_power = f.evaluate(&k.view());
-    let serial: Vec<_> = (0..f.len()).map(|i| f.loads(i)).collect();
+    let serial: Vec<_> = (0..f.len()).map(|i| f.end_loads(i)).collect();
     let serial_energy = f.energy();
     let mut view = k.view();
     view.parallel = true;
@@ -307,7 +307,7 @@ fn serial_and_parallel_evaluation_give_the_same_bits_and_allocate_nothing() {
     assert_eq!(serial_power.to_bits(), parallel_power.to_bits());
     assert_eq!(serial_energy.to_bits(), f.energy().to_bits());
     for (i, s) in serial.iter().enumerate() {
-        assert_eq!(*s, f.loads(i));
+        assert_eq!(*s, f.end_loads(i));
     }
     let touching = serial
         .iter()
@@ -320,6 +320,7 @@ fn serial_and_parallel_evaluation_give_the_same_bits_and_allocate_nothing() {
     f.mark_stiffness();
     assert_eq!(f.stiffening(), 1.0);
     // Serial evaluation, commit, stiffening and the tangents allocate nothing.
+    let mut t = Tangent::zeros(2);
     let before = alloc_counter::mine();
     let mut sum = 0.0;
     for _ in 0..3 {
@@ -328,7 +329,8 @@ fn serial_and_parallel_evaluation_give_the_same_bits_and_allocate_nothing() {
         sum += f.stiffening();
         f.mark_stiffness();
         for i in 0..f.len() {
-            sum += f.tangent(i, &k.view()).stiffness[(0, 0)];
+            f.tangent_into(i, &k.view(), &mut t);
+            sum += t.stiffness[(0, 0)];
         }
     }
     let n = alloc_counter::mine() - before;

@@ -59,14 +59,6 @@ pub fn law_energy(law: &PenetrationLaw, curves: &[Curve], d: f64) -> f64 {
     }
 }
 
-/// The law's largest stiffness (a curve's steepest slope), for the closing tangent.
-pub fn law_max_stiffness(law: &PenetrationLaw, curves: &[Curve]) -> f64 {
-    match *law {
-        PenetrationLaw::Linear { stiffness } => stiffness,
-        PenetrationLaw::Tabulated { curve, scale } => scale.abs() * curves[curve].max_abs_slope(),
-    }
-}
-
 /// What one pair's evaluation gives.
 #[derive(Debug, Clone, Copy)]
 pub struct ContactForce<R: Real> {

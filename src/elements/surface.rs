@@ -10,18 +10,16 @@
 //! only state is each pair's dissipated energy (an output channel: the trapezoid of
 //! that power over each step, committed once per step).
 //!
-//! Tangent: exact (dual numbers through the same kernel) while a pair carries force.
-//! A pair that carries none reports its closing tangent instead, k0 w w^T and c w w^T
-//! with w the loads per unit normal force at zero penetration and k0 the law's largest
-//! stiffness, so that the critical time step covers a contact before it closes
+//! Tangent: exact (dual numbers through the same kernel) while a pair carries force,
+//! zero while it carries none (open, beside the patch, or clipped). A contact that
+//! closes raises `stiffening` to infinity (its stiffness from zero), so the run
+//! re-estimates the critical step within `solver::run::STIFFENING_EVERY` steps
 //! (docs/sections/contact.md).
 
 use super::beam::dual::{Dual, Real};
-use super::contact_law::{
-    ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy, law_max_stiffness,
-};
+use super::contact_law::{ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy};
 use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Matrix12, Quantity, Tangent, channel,
+    Channel, ElementFamily, EndTangent, Kinematics, Matrix12, Quantity, Tangent, channel,
     for_each_element,
 };
 use super::surface_patch::Patch;
@@ -35,8 +33,6 @@ struct Pair {
     points: [usize; 2],
     patch: usize,
     law: ContactLaw,
-    /// The law's largest stiffness, for the closing tangent.
-    closing: f64,
 }
 
 /// Energy a pair has dissipated and its power, at the last committed state.
@@ -126,13 +122,12 @@ impl SurfaceFamily {
                         friction: s.friction,
                         stick_velocity: s.stick_velocity,
                     },
-                    closing: law_max_stiffness(&s.law, &model.curves),
                 }
             })
             .collect();
         let n = pairs.len();
         SurfaceFamily {
-            reference: pairs.iter().map(|p| [p.closing, 0.0]).collect(),
+            reference: vec![[0.0; 2]; n],
             patches,
             pairs,
             committed: vec![Dissipation::default(); n],
@@ -209,7 +204,7 @@ fn exact_tangent(
     p: &Vec3,
     a: &Vec3,
     v: [&Vec3; 3],
-) -> Tangent {
+) -> EndTangent {
     let constant = |x: &Vec3| x.map(|c| Dual::new(c, 0.0));
     let [v_p, v_a, omega] = v;
     let mut stiffness = Matrix12::zeros();
@@ -249,22 +244,11 @@ fn exact_tangent(
             target.set_column(col, &column);
         }
     }
-    Tangent { stiffness, damping }
+    EndTangent { stiffness, damping }
 }
 
-/// Closing tangent k0 w w^T, c w w^T: w the loads of a unit normal force at the
-/// node's place (minus the derivative of the penetration).
-fn closing_tangent(k0: f64, c: f64, m: &PairMotion<f64>) -> Tangent {
-    let w = loads_vector(&m.r, &m.n);
-    let ww = w * w.transpose();
-    Tangent {
-        stiffness: k0 * ww,
-        damping: c * ww,
-    }
-}
-
-/// A pair's normal stiffness and friction damping at its last evaluation (the closing
-/// stiffness when open), for `stiffening`.
+/// A pair's normal stiffness and friction damping at its last evaluation (zero when it
+/// carries no force), for `stiffening`.
 fn measures(pair: &Pair, out: &PairOut) -> [f64; 2] {
     let c = &out.contact;
     match c.regime {
@@ -272,7 +256,7 @@ fn measures(pair: &Pair, out: &PairOut) -> [f64; 2] {
             let speed = c.slip.norm().max(pair.law.stick_velocity);
             [c.slope.max(0.0), pair.law.friction * c.normal / speed]
         }
-        _ => [pair.closing, 0.0],
+        _ => [0.0, 0.0],
     }
 }
 
@@ -289,8 +273,8 @@ impl ElementFamily for SurfaceFamily {
     fn id(&self, i: usize) -> u32 {
         self.pairs[i].id
     }
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.pairs[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.pairs[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -302,11 +286,12 @@ impl ElementFamily for SurfaceFamily {
         power
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
         let o = &self.out[i];
-        EndLoads {
-            force: [o.contact.force, -o.contact.force],
-            moment: [Vec3::zeros(), o.couple],
+        if p == 0 {
+            (o.contact.force, Vec3::zeros())
+        } else {
+            (-o.contact.force, o.couple)
         }
     }
 
@@ -368,7 +353,7 @@ impl ElementFamily for SurfaceFamily {
         ]);
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
         let pair = &self.pairs[i];
         let patch = &self.patches[pair.patch];
         let (m, covered) = motion(k, pair, patch);
@@ -379,8 +364,12 @@ impl ElementFamily for SurfaceFamily {
                 let b = k.point_body[anchor] as usize;
                 let v = [&k.vel[node], &k.vel[anchor], &k.omega[b]];
                 exact_tangent(&pair.law, k.curves, &m, &k.pos[node], &k.pos[anchor], v)
+                    .write_into(t);
             }
-            Regime::Open | Regime::Clipped => closing_tangent(pair.closing, pair.law.damping, &m),
+            Regime::Open | Regime::Clipped => {
+                t.stiffness.fill(0.0);
+                t.damping.fill(0.0);
+            }
         }
     }
 }
