@@ -111,7 +111,7 @@ const CASES: &[Case] = &[
         1,
         "",
         "",
-        "card group *SURFACE is not supported yet; its cards are skipped",
+        "card group *ACTUATOR is not supported yet; its cards are skipped",
     ),
     (
         "e110_data_before_header",
@@ -501,6 +501,69 @@ const CASES: &[Case] = &[
         "degree of freedom flexion of disc 1 is already given on line 13",
     ),
     (
+        "e250_patch_node_count",
+        "E250",
+        16,
+        59,
+        "*SURFACE",
+        "N4",
+        "N4 given for a patch of three nodes (TYPE 1 plane or 2 triangle)",
+    ),
+    (
+        "e251_patch_on_two_bodies",
+        "E251",
+        16,
+        50,
+        "*SURFACE",
+        "N3",
+        "surface 1: patch node 2 is not on the body of node 1 (primary node 1)",
+    ),
+    (
+        "e252_patch_without_area",
+        "E252",
+        16,
+        49,
+        "*SURFACE",
+        "N3",
+        "surface 1: the patch nodes are collinear or coincide, the patch has no normal",
+    ),
+    (
+        "e253_quadrilateral_not_convex",
+        "E253",
+        17,
+        59,
+        "*SURFACE",
+        "N4",
+        "surface 1: the quadrilateral patch is not planar and convex: it is not convex (or its nodes are not in order around it)",
+    ),
+    (
+        "e254_contact_on_patch_body",
+        "E254",
+        18,
+        19,
+        "*SURFACE",
+        "NODE",
+        "surface 1: contact node 13 is on the patch's own body: it can never touch it",
+    ),
+    (
+        "e255_law_twice",
+        "E255",
+        17,
+        1,
+        "*SURFACE",
+        "K-LCID",
+        "surface 1: give either K or LCID for the penetration law",
+    ),
+    (
+        "e256_surface_without_contacts",
+        "E256",
+        17,
+        6,
+        "*SURFACE",
+        "",
+        "surface 1 has no contact card: nothing can touch it",
+    ),
+    (
         "w301_same_body",
         "W301",
         17,
@@ -590,6 +653,24 @@ const CASES: &[Case] = &[
         "",
         "disc 1 has no degree-of-freedom card: all six are free and it carries nothing",
     ),
+    (
+        "w313_contact_behind_patch",
+        "W313",
+        18,
+        20,
+        "*SURFACE",
+        "NODE",
+        "surface 1: contact node 2 starts 1.000e0 behind the patch: it is pushed out at once",
+    ),
+    (
+        "w314_contact_node_twice",
+        "W314",
+        19,
+        20,
+        "*SURFACE",
+        "NODE",
+        "surface 1: node 2 is already a contact node of it (line 18): its force counts twice",
+    ),
 ];
 
 fn check(d: &Diagnostic, c: &Case) {
@@ -625,7 +706,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 53);
+    assert_eq!(seen, 60);
 }
 
 #[test]
@@ -638,7 +719,7 @@ fn every_warning_deck_reads_with_exactly_its_warning() {
         check(&l.warnings[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 10);
+    assert_eq!(seen, 12);
 }
 
 #[test]

@@ -71,6 +71,7 @@ pub const KEYWORDS: &[&str] = &[
     "DISC",
     "SOLID3",
     "MUSCLE",
+    "SURFACE",
     "PRESCRIBED MOTION",
     "INITIAL VELOCITY",
     "LOAD",
@@ -94,6 +95,7 @@ pub const GROUP_NAMES: &[&str] = &[
     "*DISC",
     "*SOLID3",
     "*MUSCLE",
+    "*SURFACE",
     "*PRESCRIBED MOTION",
     "*INITIAL VELOCITY",
     "*LOAD",
@@ -112,7 +114,7 @@ pub fn group_name(keyword: &str) -> &'static str {
 }
 
 /// Groups reserved for later versions: an error "not supported yet" (E109).
-pub const RESERVED: &[&str] = &["HYDRODYNAMIC", "SURFACE", "JOINT", "ACTUATOR"];
+pub const RESERVED: &[&str] = &["HYDRODYNAMIC", "JOINT", "ACTUATOR"];
 
 fn is_plain(c: char) -> bool {
     c == ' ' || c.is_ascii_graphic()

@@ -281,6 +281,41 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "give each degree of freedom of a disc on one card",
     ),
     (
+        "E250",
+        "patch node count does not match its type",
+        "give N1-N3 for TYPE 1 (plane) or 2 (triangle) and leave N4 blank; N1-N4 for TYPE 3 (quadrilateral)",
+    ),
+    (
+        "E251",
+        "surface patch nodes on more than one body",
+        "put every patch node on one body (secondary nodes of it): the patch is rigid",
+    ),
+    (
+        "E252",
+        "surface patch without an area (collinear or coincident nodes)",
+        "choose patch nodes at the corners of a patch with an area",
+    ),
+    (
+        "E253",
+        "quadrilateral patch not planar and convex",
+        "give four coplanar nodes in order around a convex quadrilateral, or use two triangles",
+    ),
+    (
+        "E254",
+        "contact node on the patch's own body",
+        "choose a node on another body: a rigid body cannot touch itself",
+    ),
+    (
+        "E255",
+        "penetration law given twice or not at all",
+        "give K > 0 for a linear law or LCID (with SCALE) for a curve, not both",
+    ),
+    (
+        "E256",
+        "surface without contact cards",
+        "add one card CID NODE per node that may touch the patch, or remove the surface",
+    ),
+    (
         "W301",
         "spring between two nodes of the same body",
         "connect nodes of two different bodies: this spring never deforms",
@@ -329,6 +364,16 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "W310",
         "disc without any degree of freedom",
         "add a card per degree of freedom after the disc card, or remove the disc",
+    ),
+    (
+        "W313",
+        "contact node starts behind its surface",
+        "move the node in front of the patch at t = 0, or set SIDE 1 if the patch faces the other way",
+    ),
+    (
+        "W314",
+        "contact node listed twice on one surface",
+        "list each node once per surface: its force counts twice",
     ),
 ];
 

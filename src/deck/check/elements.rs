@@ -118,7 +118,7 @@ fn free_length(
 
 pub(super) fn build(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Elements {
     let frames = Frames::new(raw, sink);
-    Elements {
+    let mut elements = Elements {
         beams: beams(raw, refs, sink),
         coupled_springs: coupled_springs(raw, &frames, refs, sink),
         discs: discs(raw, &frames, refs, sink),
@@ -126,7 +126,9 @@ pub(super) fn build(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Elements {
         muscles: muscles(raw, refs, sink),
         surfaces: vec![],
         contacts: vec![],
-    }
+    };
+    (elements.surfaces, elements.contacts) = super::surfaces::build(raw, refs, sink);
+    elements
 }
 
 fn beams(raw: &Raw, refs: &Refs, sink: &mut Sink) -> Vec<Beam> {

@@ -2,6 +2,7 @@
 
 mod elements;
 mod refs;
+mod surfaces;
 
 use super::diagnostic::{Loc, Sink};
 use super::groups::{OutKind, Raw};

@@ -237,3 +237,21 @@ pub const MUSCLE1: &[Spec] = &[
     real("TSTART"),
 ];
 pub const MUSCLE2: &[Spec] = &[real("KSE"), real("KLT"), real("B1"), real("B2")];
+pub const SURFACE1: &[Spec] = &[
+    int("ID"),
+    int("TYPE"),
+    int("N1"),
+    int("N2"),
+    int("N3"),
+    int("N4"),
+    int("SIDE"),
+];
+pub const SURFACE2: &[Spec] = &[
+    real("K"),
+    int("LCID"),
+    real("SCALE"),
+    real("C"),
+    real("MU"),
+    real("VS"),
+];
+pub const CONTACT: &[Spec] = &[int("CID"), int("NODE")];

@@ -16,6 +16,7 @@ mod requests;
 mod solid3;
 mod spring;
 mod spring6;
+mod surface;
 
 pub use beam::{RawBeam, RawOrientation};
 pub use disc::{RawDisc, RawResponse};
@@ -24,6 +25,7 @@ pub use frame::{RawFrame, parallel};
 pub use muscle::RawMuscle;
 pub use solid3::RawSolid3;
 pub use spring6::RawSpring6;
+pub use surface::{RawPenetration, RawSurface};
 
 use control::{control, title, units};
 use curve::curve;
@@ -176,6 +178,7 @@ pub struct Raw {
     pub discs: Vec<RawDisc>,
     pub solids3: Vec<RawSolid3>,
     pub muscles: Vec<RawMuscle>,
+    pub surfaces: Vec<RawSurface>,
     /// First header card of the deck (where deck-level messages point).
     pub first_card: Option<Loc>,
 }
@@ -222,6 +225,7 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             "DISC" => disc::disc(s, &mut raw, sink),
             "SOLID3" => solid3::solid3(s, &mut raw, sink),
             "MUSCLE" => muscle::muscle(s, &mut raw, sink),
+            "SURFACE" => surface::surface(s, &mut raw, sink),
             _ => {}
         }
     }
