@@ -97,6 +97,7 @@ fn mutated_decks_never_panic() {
         "disc_motion_segment",
         "ligament_creep",
         "muscle_isometric",
+        "head_on_headrest",
     ] {
         seeds.push(std::fs::read(root.join(format!("decks/{deck}.hsm"))).unwrap());
     }
@@ -170,6 +171,7 @@ fn every_field_of_the_element_decks_replaced_by_junk_never_panics() {
         "disc_motion_segment",
         "ligament_creep",
         "muscle_isometric",
+        "head_on_headrest",
     ] {
         let text = std::fs::read_to_string(root.join(format!("decks/{deck}.hsm"))).unwrap();
         let lines: Vec<&str> = text.lines().collect();

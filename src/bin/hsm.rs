@@ -103,6 +103,8 @@ fn element_counts(e: &hsm::model::Elements) -> String {
         (e.discs.len(), "discs"),
         (e.viscoelastic_links.len(), "viscoelastic links"),
         (e.muscles.len(), "muscles"),
+        (e.surfaces.len(), "surfaces"),
+        (e.contacts.len(), "contact pairs"),
     ];
     families
         .iter()

@@ -39,6 +39,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("disc", "DS"),
     ("solid3", "VL"),
     ("muscle", "MU"),
+    ("surface", "SF"),
 ];
 
 /// Header view of one body: user id and centre of gravity at t = 0
@@ -87,7 +88,7 @@ pub struct PlotChannel {
 /// An element family in the header (version 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotFamily {
-    /// "beam", "spring6", "disc", "solid3" or "muscle".
+    /// "beam", "spring6", "disc", "solid3", "muscle" or "surface".
     pub name: String,
     /// "BM", "CS", "DS", "VL" or "MU".
     pub prefix: String,
@@ -285,6 +286,11 @@ fn model_elements(model: &Model) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
         listed(&e.discs, |x| (x.id, &x.nodes)),
         listed(&e.viscoelastic_links, |x| (x.id, &x.nodes)),
         listed(&e.muscles, |x| (x.id, &x.nodes)),
+        // A contact pair's points: the contact node and its patch's anchor.
+        e.contacts
+            .iter()
+            .map(|c| (c.id, vec![c.node, e.surfaces[c.surface].patch[0]]))
+            .collect(),
     ]
 }
 

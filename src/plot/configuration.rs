@@ -16,13 +16,15 @@ pub const SPRING: RGBColor = RGBColor(60, 100, 180);
 pub const OUTLINE: RGBColor = RGBColor(25, 25, 25);
 /// Everything of the undeformed configuration when drawn under the deformed one.
 pub const UNDEFORMED: RGBColor = RGBColor(185, 185, 185);
-/// Element families in `plotfile::FAMILIES` order: beam, spring6, disc, solid3, muscle.
-pub const FAMILY_COLOURS: [RGBColor; 5] = [
+/// Element families in `plotfile::FAMILIES` order: beam, spring6, disc, solid3, muscle,
+/// surface (contact pairs, slate).
+pub const FAMILY_COLOURS: [RGBColor; 6] = [
     RGBColor(230, 120, 20),
     RGBColor(140, 60, 170),
     RGBColor(150, 100, 40),
     RGBColor(0, 150, 150),
     RGBColor(160, 30, 80),
+    RGBColor(90, 110, 130),
 ];
 
 /// How a configuration is drawn in a panel.

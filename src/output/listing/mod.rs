@@ -8,6 +8,7 @@
 
 mod deck;
 mod elements;
+mod surfaces;
 mod tables;
 
 use super::ResultSink;
