@@ -11,6 +11,7 @@ fn main() {
         "disc" => ElementKind::Disc,
         "solid3" => ElementKind::ViscoelasticLink,
         "muscle" => ElementKind::Muscle,
+        "surface" => ElementKind::Surface,
         other => panic!("unknown family {other}"),
     };
     let n: usize = args.get(1).map_or(400, |a| a.parse().expect("N"));

@@ -15,7 +15,10 @@ fn every_family_is_built_and_evaluated() {
     let dt = timestep::estimate(&model).used;
     let s = CentralDifference::new(&model, dt);
     let names: Vec<&str> = s.families().iter().map(|f| f.name()).collect();
-    assert_eq!(names, ["beam", "spring6", "disc", "solid3", "muscle"]);
+    assert_eq!(
+        names,
+        ["beam", "spring6", "disc", "solid3", "muscle", "surface"]
+    );
     for f in s.families() {
         assert_eq!(f.len(), 4, "{}", f.name());
     }

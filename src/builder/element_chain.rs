@@ -13,17 +13,20 @@ pub enum ElementKind {
     Disc,
     ViscoelasticLink,
     Muscle,
+    /// A triangle patch on each body facing the next, touched by a node of it.
+    Surface,
     /// Every family at once, one element of each between each pair of bodies.
     All,
 }
 
 impl ElementKind {
-    pub const FAMILIES: [ElementKind; 5] = [
+    pub const FAMILIES: [ElementKind; 6] = [
         ElementKind::Beam,
         ElementKind::CoupledSpring,
         ElementKind::Disc,
         ElementKind::ViscoelasticLink,
         ElementKind::Muscle,
+        ElementKind::Surface,
     ];
 
     pub fn name(self) -> &'static str {
@@ -33,6 +36,7 @@ impl ElementKind {
             ElementKind::Disc => "disc",
             ElementKind::ViscoelasticLink => "solid3",
             ElementKind::Muscle => "muscle",
+            ElementKind::Surface => "surface",
             ElementKind::All => "all",
         }
     }
@@ -139,6 +143,22 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 active: None,
                 free_length: length,
             });
+        }
+        if all || kind == ElementKind::Surface {
+            // A patch 10 mm above body i facing up, and a node of body i + 1 pressed
+            // 0.1 mm into it (so the contact carries force from the start), with friction.
+            let h = z + 0.01;
+            let patch: Vec<NodeRef> = [(-0.01, -0.01), (0.01, -0.01), (0.0, 0.01)]
+                .iter()
+                .map(|&(x, y)| mb.node(i, Vec3::new(x, y, h)))
+                .collect();
+            let law = PenetrationLaw::Linear { stiffness: 1e5 };
+            let s = mb.surface(PatchShape::Triangle, &patch, law, 20.0);
+            mb.elements().surfaces[s].friction = 0.3;
+            mb.elements().surfaces[s].stick_velocity = 0.01;
+            let node = mb.node(i + 1, Vec3::new(0.001, 0.0, h - 1e-4));
+            let c = mb.contact(s, node);
+            mb.elements().contacts[c].id = id;
         }
     }
     mb.base_half_sine(201);
