@@ -124,7 +124,8 @@ fn patch(
         PatchShape::Quadrilateral => (x[2] - x[0]).cross(&(x[3] - x[1])),
         _ => (x[1] - x[0]).cross(&(x[2] - x[0])),
     };
-    if !(area_normal.norm() > 1e-9 * size * size) {
+    // (Positions are finite here: the node groups were checked.)
+    if area_normal.norm() <= 1e-9 * size * size {
         sink.error(
             "E252",
             &s.patch_locs[2],
