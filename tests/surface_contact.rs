@@ -11,6 +11,8 @@
 //!   with the velocity regularisation below v_s the exact distance of hsm's law is
 //!   (v0^2 + v_s^2) / (2 mu g) (the last v_s decays exponentially with time constant
 //!   v_s / (mu g));
+//! - a ball hitting a free, spinning patch off its centre with friction conserves linear
+//!   and angular momentum and closes the energy balance;
 //! - a mass resting on the contact spring has the critical step 2 / sqrt(k / m); an open
 //!   contact limits nothing (its tangent is zero until it closes).
 
@@ -174,4 +176,65 @@ fn critical_step_of_a_mass_on_a_contact_spring_is_2_over_omega() {
     let est = timestep::estimate(&mb.build());
     assert_eq!(est.element, f64::INFINITY);
     assert_eq!(est.limiting_family, None);
+}
+
+/// A ball hits a free, spinning patch body off its centre, with friction: the contact's
+/// loads (the force on the node, its opposite and the couple of its arm on the patch
+/// body) conserve the total linear momentum to round-off and the angular momentum
+/// about the origin (the scheme conserves both), and the energy balance closes with
+/// the damper's and friction's dissipation.
+#[test]
+fn ball_on_a_spinning_free_patch_conserves_momentum() {
+    let dt = 1e-5;
+    let mut mb = ModelBuilder::new("spinning patch", 0.1, Some(dt));
+    let inertia = Mat3::from_diagonal(&Vec3::new(0.02, 0.03, 0.04));
+    let plate = mb.body(Vec3::zeros(), 3.0, inertia);
+    mb.model.bodies[plate].angular_velocity = Vec3::new(0.5, -0.3, 5.0);
+    let ball = mb.body(Vec3::new(0.1, 0.05, 0.08), 1.0, Mat3::identity() * 4e-4);
+    mb.model.bodies[ball].velocity = Vec3::new(0.3, 0.0, -1.0);
+    let corners = [(-0.2, -0.2), (0.2, -0.2), (0.2, 0.2), (-0.2, 0.2)];
+    let patch: Vec<NodeRef> = corners
+        .iter()
+        .map(|&(x, y)| mb.node(plate, Vec3::new(x, y, 0.05)))
+        .collect();
+    let law = PenetrationLaw::Linear { stiffness: K };
+    let s = mb.surface(PatchShape::Quadrilateral, &patch, law, 20.0);
+    mb.elements().surfaces[s].friction = 0.4;
+    mb.elements().surfaces[s].stick_velocity = 0.01;
+    mb.contact(s, NodeRef::Primary(ball));
+    let model = mb.build();
+    let mut cd = CentralDifference::new(&model, dt);
+    let mut state = cd.new_state();
+    let momenta = |st: &hsm::state::State| {
+        let (mut p, mut l) = (Vec3::zeros(), Vec3::zeros());
+        for (b, body) in st.bodies.iter().zip(&model.bodies) {
+            let r = b.rotation.to_rotation_matrix().into_inner();
+            p += body.mass * b.velocity;
+            l += body.mass * b.position.cross(&b.velocity)
+                + r * body.inertia * r.transpose() * b.angular_velocity;
+        }
+        (p, l)
+    };
+    cd.fill_state(&mut state);
+    let (p0, l0) = momenta(&state);
+    let ke0 = cd.energies().kinetic;
+    let (mut dp, mut dl) = (0.0f64, 0.0f64);
+    while cd.time() < 0.1 {
+        cd.step();
+        cd.fill_state(&mut state);
+        let (p, l) = momenta(&state);
+        dp = dp.max((p - p0).norm() / p0.norm());
+        dl = dl.max((l - l0).norm() / l0.norm());
+    }
+    let e = cd.energies();
+    eprintln!(
+        "spinning patch: momentum {dp:.2e}, angular momentum {dl:.2e}, dissipated {:.4e}, \
+         balance {:.2e}, ball left at {:?}",
+        e.damping, e.balance_error, cd.v[1]
+    );
+    // The ball bounced and friction turned it.
+    assert!(cd.v[1].z > 0.0 && e.damping > 1e-3);
+    assert!(dp < 1e-13, "{dp:e}");
+    assert!(dl < 1e-12, "{dl:e}");
+    assert!(e.balance_error.abs() < 1e-4 * ke0, "{}", e.balance_error);
 }
