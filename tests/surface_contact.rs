@@ -11,6 +11,8 @@
 //!   with the velocity regularisation below v_s the exact distance of hsm's law is
 //!   (v0^2 + v_s^2) / (2 mu g) (the last v_s decays exponentially with time constant
 //!   v_s / (mu g));
+//! - the same drop with the whole model turned about skew axes bounces back to h along
+//!   the turned vertical (contact for any orientation of the patch, in a run);
 //! - a ball hitting a free, spinning patch off its centre with friction conserves linear
 //!   and angular momentum and closes the energy balance;
 //! - a mass resting on the contact spring has the critical step 2 / sqrt(k / m); an open
@@ -72,9 +74,9 @@ fn ball_dropped_on_a_plane_undamped_bounces_back_to_its_height() {
         "drop: depth {deepest:.6e} vs {exact_depth:.6e} ({depth_error:.2e}), apex {apex:.6e} vs {h} \
          ({apex_error:.2e}), energy balance {worst_balance:.2e} of m g h"
     );
-    assert!(depth_error < 1e-3, "depth error {depth_error:e}");
-    assert!(apex_error < 1e-3, "apex error {apex_error:e}");
-    assert!(worst_balance < 1e-3, "balance {worst_balance:e}");
+    assert!(depth_error < 1e-6, "depth error {depth_error:e}");
+    assert!(apex_error < 1e-6, "apex error {apex_error:e}");
+    assert!(worst_balance < 1e-5, "balance {worst_balance:e}");
 }
 
 /// Restitution of the linear contact oscillator whose total force is clipped at zero.
@@ -237,4 +239,43 @@ fn ball_on_a_spinning_free_patch_conserves_momentum() {
     assert!(dp < 1e-13, "{dp:e}");
     assert!(dl < 1e-12, "{dl:e}");
     assert!(e.balance_error.abs() < 1e-4 * ke0, "{}", e.balance_error);
+}
+
+/// The undamped drop with the whole model (ground, plane, ball, gravity) turned by
+/// rotations about skew axes: the ball comes back to h along the turned vertical, as
+/// unturned (contact does not depend on the patch's orientation in a run).
+#[test]
+fn ball_dropped_on_a_turned_plane_bounces_back_to_its_height() {
+    let h = 0.05;
+    let dt = 1e-5;
+    for axis in [
+        Vec3::new(1.0, 2.0, 0.5),
+        Vec3::new(-0.3, 0.1, 1.0),
+        Vec3::new(0.0, 1.0, 0.0),
+    ] {
+        let q = hsm::elements::family::rotation_of(&(axis.normalize() * 1.1));
+        let mut mb = ground_and_ball(0.25, dt, h, 0.0);
+        mb.model.solution.gravity = q * Vec3::new(0.0, 0.0, -G);
+        for b in mb.model.bodies.iter_mut() {
+            b.position = q * b.position;
+        }
+        for n in mb.model.secondary_nodes.iter_mut() {
+            n.position = q * n.position;
+        }
+        let model = mb.build();
+        let mut s = CentralDifference::new(&model, dt);
+        let up = q * Vec3::z();
+        let (mut apex, mut bounced) = (f64::MIN, false);
+        while s.time() < 0.24 {
+            s.step();
+            let z = s.x[1].dot(&up);
+            bounced |= z < 0.0;
+            if bounced && z > 0.0 {
+                apex = apex.max(z);
+            }
+        }
+        let error = (apex - h).abs() / h;
+        eprintln!("turned drop: apex {apex:.6e} ({error:.2e})");
+        assert!(error < 1e-6, "{error:e}");
+    }
 }
