@@ -316,6 +316,11 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "add one card CID NODE per node that may touch the patch, or remove the surface",
     ),
     (
+        "E270",
+        "unknown solution mode on *CONTROL card 3",
+        "write EXPLICIT (or leave MODE blank) for the time integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
+    ),
+    (
         "W301",
         "spring between two nodes of the same body",
         "connect nodes of two different bodies: this spring never deforms",
