@@ -15,6 +15,7 @@
 //!   the turned vertical (contact for any orientation of the patch, in a run);
 //! - a ball hitting a free, spinning patch off its centre with friction conserves linear
 //!   and angular momentum and closes the energy balance;
+//! - the static solution of a ball resting on a plane is d = m g / k;
 //! - a mass resting on the contact spring has the critical step 2 / sqrt(k / m); an open
 //!   contact limits nothing (its tangent is zero until it closes).
 
@@ -278,4 +279,32 @@ fn ball_dropped_on_a_turned_plane_bounces_back_to_its_height() {
         eprintln!("turned drop: apex {apex:.6e} ({error:.2e})");
         assert!(error < 1e-6, "{error:e}");
     }
+}
+
+/// The static solution (Newton with the family tangents) of a ball resting on a plane
+/// under gravity, its other degrees of freedom fixed: it settles at d = m g / k, from
+/// a start just inside the contact (an open start has no stiffness: a mechanism).
+#[test]
+fn ball_resting_on_a_plane_settles_statically_at_m_g_over_k() {
+    use hsm::solver::statics::{Configuration, equilibrium};
+    let mut mb = ground_and_ball(0.01, 1e-5, -1e-6, 0.0);
+    mb.model.solution.gravity = Vec3::new(0.0, 0.0, -G);
+    mb.model.bodies[1].fixed = [true, true, false, true, true, true];
+    let model = mb.build();
+    let mut cd = CentralDifference::new(&model, 1e-5);
+    let mut config = Configuration::initial(&model);
+    let request = hsm::model::StaticRequest {
+        steps: 1,
+        tolerance: 1e-12,
+        max_iterations: 20,
+    };
+    let step = equilibrium(&mut cd, &mut config, 0.0, 1.0, &request).unwrap();
+    let z = model.bodies[1].position.z + config.displacement[1].z;
+    let exact = -M * G / K;
+    eprintln!(
+        "static: z {z:.12e} vs {exact:.12e}, {} iterations, residual {:.1e}",
+        step.iterations, step.relative_residual
+    );
+    assert!((z - exact).abs() < 1e-10 * exact.abs());
+    assert!(step.iterations <= 3);
 }
