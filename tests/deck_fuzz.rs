@@ -98,6 +98,7 @@ fn mutated_decks_never_panic() {
         "ligament_creep",
         "muscle_isometric",
         "nucleus_compression",
+        "head_on_headrest",
     ] {
         seeds.push(std::fs::read(root.join(format!("decks/{deck}.hsm"))).unwrap());
     }
@@ -172,6 +173,7 @@ fn every_field_of_the_element_decks_replaced_by_junk_never_panics() {
         "ligament_creep",
         "muscle_isometric",
         "nucleus_compression",
+        "head_on_headrest",
     ] {
         let text = std::fs::read_to_string(root.join(format!("decks/{deck}.hsm"))).unwrap();
         let lines: Vec<&str> = text.lines().collect();

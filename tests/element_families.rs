@@ -23,7 +23,8 @@ fn every_family_is_built_and_evaluated() {
             "disc",
             "solid3",
             "muscle",
-            "hydrodynamic"
+            "hydrodynamic",
+            "surface"
         ]
     );
     for f in s.families() {

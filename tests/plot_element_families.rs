@@ -122,5 +122,5 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
         assert_eq!((s.a, s.b), (point(a), point(b)));
         n += 1;
     }
-    assert_eq!(n, 5 * N + 12 * N);
+    assert_eq!(n, 6 * N + 12 * N);
 }

@@ -72,6 +72,7 @@ pub const KEYWORDS: &[&str] = &[
     "SOLID3",
     "MUSCLE",
     "HYDRODYNAMIC",
+    "SURFACE",
     "PRESCRIBED MOTION",
     "INITIAL VELOCITY",
     "LOAD",
@@ -96,6 +97,7 @@ pub const GROUP_NAMES: &[&str] = &[
     "*SOLID3",
     "*MUSCLE",
     "*HYDRODYNAMIC",
+    "*SURFACE",
     "*PRESCRIBED MOTION",
     "*INITIAL VELOCITY",
     "*LOAD",
@@ -114,7 +116,7 @@ pub fn group_name(keyword: &str) -> &'static str {
 }
 
 /// Groups reserved for later versions: an error "not supported yet" (E109).
-pub const RESERVED: &[&str] = &["SURFACE", "JOINT", "ACTUATOR"];
+pub const RESERVED: &[&str] = &["JOINT", "ACTUATOR"];
 
 fn is_plain(c: char) -> bool {
     c == ' ' || c.is_ascii_graphic()

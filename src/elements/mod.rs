@@ -5,6 +5,7 @@
 
 pub mod beam;
 pub mod bulk_law;
+pub mod contact_law;
 pub mod coupled_spring;
 pub mod cylinder_volume;
 pub mod disc;
@@ -17,6 +18,8 @@ pub mod muscle_element;
 pub mod relative_motion;
 pub mod relaxation;
 pub mod spring;
+pub mod surface;
+pub mod surface_patch;
 #[cfg(test)]
 mod test_rng;
 pub mod three_parameter;
@@ -38,6 +41,7 @@ pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<d
         )),
         Box::new(muscle_element::MuscleFamily::new(model, point_of)),
         Box::new(hydrodynamic::HydrodynamicFamily::new(model, point_of)),
+        Box::new(surface::SurfaceFamily::new(model, point_of)),
     ];
     families.into_iter().filter(|f| !f.is_empty()).collect()
 }

@@ -40,6 +40,7 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("solid3", "VL"),
     ("muscle", "MU"),
     ("hydrodynamic", "HY"),
+    ("surface", "SF"),
 ];
 
 /// Header view of one body: user id and centre of gravity at t = 0
@@ -88,7 +89,7 @@ pub struct PlotChannel {
 /// An element family in the header (version 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotFamily {
-    /// "beam", "spring6", "disc", "solid3", "muscle" or "hydrodynamic".
+    /// "beam", "spring6", "disc", "solid3", "muscle", "hydrodynamic" or "surface".
     pub name: String,
     /// "BM", "CS", "DS", "VL" or "MU".
     pub prefix: String,
@@ -293,6 +294,11 @@ fn model_elements(model: &Model) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
         listed(&e.viscoelastic_links, |x| (x.id, &x.nodes)),
         listed(&e.muscles, |x| (x.id, &x.nodes)),
         listed(&e.hydrodynamics, |x| (x.id, x.nodes())),
+        // A contact pair's points: the contact node and its patch's anchor.
+        e.contacts
+            .iter()
+            .map(|c| (c.id, vec![c.node, e.surfaces[c.surface].patch[0]]))
+            .collect(),
     ]
 }
 

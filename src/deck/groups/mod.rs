@@ -17,6 +17,7 @@ mod requests;
 mod solid3;
 mod spring;
 mod spring6;
+mod surface;
 
 pub use beam::{RawBeam, RawOrientation};
 pub use disc::{RawDisc, RawResponse};
@@ -26,6 +27,7 @@ pub use hydrodynamic::{RawFluidShape, RawHydrodynamic};
 pub use muscle::RawMuscle;
 pub use solid3::RawSolid3;
 pub use spring6::RawSpring6;
+pub use surface::{RawPenetration, RawSurface};
 
 use control::{control, title, units};
 use curve::curve;
@@ -180,6 +182,7 @@ pub struct Raw {
     pub solids3: Vec<RawSolid3>,
     pub muscles: Vec<RawMuscle>,
     pub hydrodynamics: Vec<RawHydrodynamic>,
+    pub surfaces: Vec<RawSurface>,
     /// First header card of the deck (where deck-level messages point).
     pub first_card: Option<Loc>,
 }
@@ -227,6 +230,7 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             "SOLID3" => solid3::solid3(s, &mut raw, sink),
             "MUSCLE" => muscle::muscle(s, &mut raw, sink),
             "HYDRODYNAMIC" => hydrodynamic::hydrodynamic(s, &mut raw, sink),
+            "SURFACE" => surface::surface(s, &mut raw, sink),
             _ => {}
         }
     }
