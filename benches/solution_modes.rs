@@ -15,7 +15,9 @@ use std::path::Path;
 use std::time::Instant;
 
 fn deck(name: &str) -> Model {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("decks").join(name);
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("decks")
+        .join(name);
     hsm::deck::read_file(&path).unwrap().model
 }
 
@@ -77,7 +79,11 @@ fn table() {
     let mut iterations = 0;
     println!("\nsolution modes, wall time, median of 3");
     println!("{:<52} {:>10}", "case", "time [ms]");
-    println!("{:<52} {:>10.2}", "modal: NBDL neck, 48 dofs", 1e3 * median(modal));
+    println!(
+        "{:<52} {:>10.2}",
+        "modal: NBDL neck, 48 dofs",
+        1e3 * median(modal)
+    );
     println!(
         "{:<52} {:>10.2}",
         "static: cantilever deck, 4 load steps",

@@ -16,8 +16,9 @@
 //! - a ball hitting a free, spinning patch off its centre with friction conserves linear
 //!   and angular momentum and closes the energy balance;
 //! - the static solution of a ball resting on a plane is d = m g / k;
-//! - a mass resting on the contact spring has the critical step 2 / sqrt(k / m); an open
-//!   contact limits nothing (its tangent is zero until it closes).
+//! - the critical-step estimate of a mass on the contact spring, open or closed, is the
+//!   contact's half period pi / sqrt(k / m) over CONTACT_STEPS, and a drop with DT
+//!   blank bounces back to its height.
 
 use hsm::builder::ModelBuilder;
 use hsm::model::{Mat3, NodeRef, PatchShape, PenetrationLaw, Vec3};
@@ -157,28 +158,77 @@ fn block_sliding_with_friction_stops_after_v_squared_over_2_mu_g() {
 }
 
 #[test]
-fn critical_step_of_a_mass_on_a_contact_spring_is_2_over_omega() {
-    let exact = 2.0 / (K / M).sqrt();
-    let mut mb = ground_and_ball(0.01, 1e-5, -M * G / K, 0.0);
+fn critical_step_of_a_mass_on_a_contact_spring_resolves_the_impact() {
+    // The estimate takes a contact at the stiffness it has when closed, open or not,
+    // scaled so that 2 / omega_estimate = (pi / omega) / CONTACT_STEPS: the contact's
+    // half period over CONTACT_STEPS steps (stability alone, 2 / omega, would cross an
+    // impact in about 1.5 steps).
+    let omega = (K / M).sqrt();
+    let exact = std::f64::consts::PI / omega / hsm::elements::surface::CONTACT_STEPS;
+    for (z, what) in [(-M * G / K, "closed"), (0.01, "open")] {
+        let mut mb = ground_and_ball(0.01, 1e-5, z, 0.0);
+        mb.model.solution.dt = None;
+        let est = timestep::estimate(&mb.build());
+        eprintln!(
+            "{what}: element {:.12e}, system {:.12e}, pi / (omega CONTACT_STEPS) {exact:.12e}",
+            est.element, est.system
+        );
+        assert!(
+            (est.element - exact).abs() < 1e-9 * exact,
+            "{}",
+            est.element
+        );
+        assert!((est.system - exact).abs() < 1e-6 * exact, "{}", est.system);
+        assert_eq!(est.limiting_family, Some(("surface", 1)));
+    }
+}
+
+/// The undamped drop with DT blank (the run follows 0.9 of the estimate): the impact
+/// is resolved in about 11 steps and the ball comes back to its height within 2 %
+/// (measured 1.3 %).
+/// (Regression: with the stability limit alone the estimate ignored the open contact,
+/// the impact was crossed in 1-2 steps and the ball bounced to 207 mm from 50 mm.)
+#[test]
+fn ball_dropped_with_dt_blank_bounces_back_to_its_height() {
+    let h = 0.05;
+    let mut mb = ground_and_ball(0.25, 1e-5, h, 0.0);
+    mb.model.solution.gravity = Vec3::new(0.0, 0.0, -G);
     mb.model.solution.dt = None;
-    let est = timestep::estimate(&mb.build());
+    let model = mb.build();
+    struct Apex(f64, bool);
+    impl hsm::output::ResultSink for Apex {
+        fn begin(&mut self, _: &hsm::model::Model, _: &hsm::state::Summary) -> std::io::Result<()> {
+            Ok(())
+        }
+        fn record(&mut self, s: &hsm::state::State, _: hsm::state::Due) -> std::io::Result<()> {
+            let z = s.bodies[1].position.z;
+            if z < 0.0 {
+                self.1 = true;
+            }
+            if self.1 && z > 0.0 {
+                self.0 = self.0.max(z);
+            }
+            Ok(())
+        }
+        fn finish(
+            &mut self,
+            _: &hsm::state::State,
+            _: &hsm::state::Termination,
+        ) -> std::io::Result<()> {
+            Ok(())
+        }
+    }
+    let mut apex = Apex(f64::MIN, false);
+    let mut model = model;
+    model.solution.output_interval = 1e-4;
+    let report = hsm::solver::run(&model, &mut apex, &mut |_, _| {}).unwrap();
+    let error = (apex.0 - h).abs() / h;
     eprintln!(
-        "closed: element {:.12e}, system {:.12e}, exact {exact:.12e}",
-        est.element, est.system
+        "DT blank: step {:.3e} s, apex {:.5e} vs {h} ({error:.2e})",
+        report.summary.time_step.used, apex.0
     );
-    assert!(
-        (est.element - exact).abs() < 1e-9 * exact,
-        "{}",
-        est.element
-    );
-    assert!((est.system - exact).abs() < 1e-6 * exact, "{}", est.system);
-    assert_eq!(est.limiting_family, Some(("surface", 1)));
-    // In front of the plane the contact carries nothing and limits nothing.
-    let mut mb = ground_and_ball(0.01, 1e-5, 0.01, 0.0);
-    mb.model.solution.dt = None;
-    let est = timestep::estimate(&mb.build());
-    assert_eq!(est.element, f64::INFINITY);
-    assert_eq!(est.limiting_family, None);
+    assert!(apex.1, "the ball reached the plane");
+    assert!(error < 0.02, "{error:e}");
 }
 
 /// A ball hits a free, spinning patch body off its centre, with friction: the contact's

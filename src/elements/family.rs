@@ -256,6 +256,13 @@ pub trait ElementFamily: Send + Sync {
     /// `Tangent::zeros(points)`. Allocates nothing: the time loop's re-estimates of the
     /// critical step call it. Checked against finite differences.
     fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent);
+    /// The tangent the critical-step estimate takes for element i: its `tangent_into`,
+    /// except for an element whose stiffness appears suddenly (a contact that closes
+    /// within a step or two), which gives the stiffness it will have, scaled so that the
+    /// step resolves the event (`elements::surface::CONTACT_STEPS`). Allocates nothing.
+    fn step_tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
+        self.tangent_into(i, k, t)
+    }
     /// Element i's tangent in a new buffer (allocates: for checks and tests).
     fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
         let mut t = Tangent::zeros(self.points(i).len());

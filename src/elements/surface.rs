@@ -19,12 +19,18 @@
 use super::beam::dual::{Dual, Real};
 use super::contact_law::{ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy};
 use super::family::{
-    Channel, ElementFamily, EndTangent, Kinematics, Matrix12, Quantity, Tangent, channel,
-    for_each_element,
+    Channel, ElementFamily, EndTangent, Kinematics, Matrix12, Quantity, Tangent, axial_tangent,
+    channel, for_each_element,
 };
 use super::surface_patch::Patch;
-use crate::model::{Curve, Model, NodeRef, Vec3};
+use crate::model::{Curve, Model, NodeRef, PenetrationLaw, Vec3};
 use nalgebra::{SVector, Vector3};
+
+/// Steps over which the critical-step estimate resolves a contact's half period
+/// pi / omega (omega = sqrt(k / m) of the contact spring): with DT blank the run takes
+/// 0.9 of that, about 11 steps per impact. (At the stability limit a contact would be
+/// crossed in about 1.5 steps, and a dropped ball bounce four times too high.)
+pub const CONTACT_STEPS: f64 = 10.0;
 
 #[derive(Debug, Clone, Copy)]
 struct Pair {
@@ -351,6 +357,33 @@ impl ElementFamily for SurfaceFamily {
             o.energy,
             o.trial.energy,
         ]);
+    }
+
+    fn step_tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
+        // Open or closed, the pair's normal spring k n n^T and damper c n n^T between
+        // the node and the patch (taken at its anchor), made CONTACT_STEPS^2 (2/pi)^2
+        // stiffer: a step of 2 / omega of that is the contact's half period pi / omega
+        // over CONTACT_STEPS, so a contact is resolved however quickly it closes.
+        let pair = &self.pairs[i];
+        let patch = &self.patches[pair.patch];
+        let [_, anchor] = pair.points;
+        let n = patch.current_normal(&k.turn[k.point_body[anchor] as usize]);
+        let stiffness = match pair.law.law {
+            PenetrationLaw::Linear { stiffness } => stiffness,
+            PenetrationLaw::Tabulated { curve, scale } => {
+                scale.abs() * k.curves[curve].max_abs_slope()
+            }
+        };
+        let r = 2.0 * CONTACT_STEPS / std::f64::consts::PI;
+        let tangent = axial_tangent(
+            0.0,
+            r * r * stiffness,
+            r * pair.law.damping,
+            1.0,
+            &n,
+            &Vec3::zeros(),
+        );
+        tangent.write_into(t);
     }
 
     fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {

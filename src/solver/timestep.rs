@@ -187,7 +187,7 @@ impl Linearisation {
         for f in families {
             for i in 0..f.len() {
                 let t = &mut self.family_t[e];
-                f.tangent_into(i, k, t);
+                f.step_tangent_into(i, k, t);
                 t.symmetrise();
                 e += 1;
             }
