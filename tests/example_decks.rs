@@ -2,32 +2,12 @@
 //! against the closed form its header quotes. The states are captured at every CSV
 //! output time by a sink of this test.
 
+mod capture;
+
+use capture::Capture;
 use hsm::model::Model;
-use hsm::output::ResultSink;
-use hsm::state::{Due, State, Summary, Termination};
+use hsm::state::{State, Termination};
 use std::path::Path;
-
-#[derive(Default)]
-struct Capture {
-    states: Vec<State>,
-    ended: Option<Termination>,
-}
-
-impl ResultSink for Capture {
-    fn begin(&mut self, _: &Model, _: &Summary) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn record(&mut self, state: &State, due: Due) -> std::io::Result<()> {
-        if due.csv {
-            self.states.push(state.clone());
-        }
-        Ok(())
-    }
-    fn finish(&mut self, _: &State, t: &Termination) -> std::io::Result<()> {
-        self.ended = Some(t.clone());
-        Ok(())
-    }
-}
 
 fn run(deck: &str) -> (Model, Vec<State>) {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))

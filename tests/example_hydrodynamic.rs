@@ -4,33 +4,12 @@
 //! load held, the upper body rests at d = F V0 / (K A^2) = 9.391e-6 m with the nucleus
 //! at p = F / A = 2.066e6 Pa, and the critical step is that of the damped axial mode.
 
-use hsm::model::Model;
-use hsm::output::ResultSink;
+mod capture;
+
+use capture::Capture;
 use hsm::solver::timestep;
-use hsm::state::{Due, State, Summary, Termination};
+use hsm::state::Termination;
 use std::path::Path;
-
-#[derive(Default)]
-struct Capture {
-    states: Vec<State>,
-    ended: Option<Termination>,
-}
-
-impl ResultSink for Capture {
-    fn begin(&mut self, _: &Model, _: &Summary) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn record(&mut self, state: &State, due: Due) -> std::io::Result<()> {
-        if due.csv {
-            self.states.push(state.clone());
-        }
-        Ok(())
-    }
-    fn finish(&mut self, _: &State, t: &Termination) -> std::io::Result<()> {
-        self.ended = Some(t.clone());
-        Ok(())
-    }
-}
 
 #[test]
 fn nucleus_deck_compresses_by_the_bulk_stiffness() {

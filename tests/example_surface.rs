@@ -6,32 +6,11 @@
 //! peak normal force max over t of k d + c d' with d = v0 / omega_d exp(-zeta omega t)
 //! sin(omega_d t); and the node that passes over the restraint's edge never touches it.
 
-use hsm::model::Model;
-use hsm::output::ResultSink;
-use hsm::state::{Due, State, Summary, Termination};
+mod capture;
+
+use capture::Capture;
+use hsm::state::Termination;
 use std::path::Path;
-
-#[derive(Default)]
-struct Capture {
-    states: Vec<State>,
-    ended: Option<Termination>,
-}
-
-impl ResultSink for Capture {
-    fn begin(&mut self, _: &Model, _: &Summary) -> std::io::Result<()> {
-        Ok(())
-    }
-    fn record(&mut self, state: &State, due: Due) -> std::io::Result<()> {
-        if due.csv {
-            self.states.push(state.clone());
-        }
-        Ok(())
-    }
-    fn finish(&mut self, _: &State, t: &Termination) -> std::io::Result<()> {
-        self.ended = Some(t.clone());
-        Ok(())
-    }
-}
 
 const K: f64 = 2.0e4;
 const M: f64 = 4.5;

@@ -16,6 +16,7 @@
 use super::disc_law::DiscLaw;
 use super::family::{
     Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, for_each_element,
+    stiffening_ratio,
 };
 use super::relative_motion::{Reference, RelativeMotion};
 use crate::model::{Model, NodeRef, Vec3};
@@ -164,15 +165,7 @@ impl ElementFamily for DiscFamily {
         let mut ratio: f64 = 1.0;
         for (o, reference) in self.outs.iter().zip(&self.reference_slopes) {
             for (&now, &then) in o.slopes.iter().zip(reference) {
-                // Only a positive stiffness limits the step; one that had none (or a
-                // softening slope) and has some now calls for a new estimate.
-                if now > then && now > 0.0 {
-                    ratio = ratio.max(if then > 0.0 {
-                        now / then
-                    } else {
-                        f64::INFINITY
-                    });
-                }
+                ratio = ratio.max(stiffening_ratio(now, then));
             }
         }
         ratio

@@ -271,6 +271,21 @@ pub trait ElementFamily: Send + Sync {
     }
 }
 
+/// How much a stiffness `now` has grown since `then` (for `ElementFamily::stiffening`):
+/// only a positive stiffness limits the step, so one that had none (or a softening
+/// slope) and has some now is infinite growth, and none or less is 1.
+pub fn stiffening_ratio(now: f64, then: f64) -> f64 {
+    if now > then && now > 0.0 {
+        if then > 0.0 {
+            now / then
+        } else {
+            f64::INFINITY
+        }
+    } else {
+        1.0
+    }
+}
+
 /// Runs `f(i, element, out)` over a family's elements and their output slots, on
 /// rayon's pool when `parallel`, and returns the sum of what `f` returns in element
 /// order (so one thread and many give the same bits).

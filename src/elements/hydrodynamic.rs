@@ -20,6 +20,7 @@ use super::bulk_law::{BulkLaw, Pressure};
 use super::cylinder_volume::{Cylinder, Matrix12, Vector12};
 use super::family::{
     Channel, ElementFamily, Kinematics, Quantity, Tangent, channel, for_each_element,
+    stiffening_ratio,
 };
 use super::hexahedron_volume;
 use crate::model::{FluidShape, Mat3, Model, NodeRef, Vec3};
@@ -238,16 +239,9 @@ impl ElementFamily for HydrodynamicFamily {
     fn stiffening(&self) -> f64 {
         let mut ratio: f64 = 1.0;
         for (o, &then) in self.outs.iter().zip(&self.reference_slopes) {
-            let now = o.pressure.slope;
             // A fluid that had no stiffness (expanded, compression only) and has some
             // now calls for a new estimate.
-            if now > then && now > 0.0 {
-                ratio = ratio.max(if then > 0.0 {
-                    now / then
-                } else {
-                    f64::INFINITY
-                });
-            }
+            ratio = ratio.max(stiffening_ratio(o.pressure.slope, then));
         }
         ratio
     }
