@@ -182,32 +182,26 @@ pub fn run(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunReport, RunError> {
     let summary = summary(model);
+    // The other solution modes write their states through the same sink.
+    let fixed_step = |summary: Summary, state: State, dt: f64| RunReport {
+        summary,
+        state,
+        step_control: StepControl {
+            changes: 0,
+            smallest: dt,
+            largest: dt,
+        },
+    };
     let equilibrium = match model.solution.analysis {
         Analysis::Static(request) => {
             let (_, state) = super::statics::run_static(model, &request, sink, progress)?;
             let dt = summary.time_step.used;
-            return Ok(RunReport {
-                summary,
-                state,
-                step_control: StepControl {
-                    changes: 0,
-                    smallest: dt,
-                    largest: dt,
-                },
-            });
+            return Ok(fixed_step(summary, state, dt));
         }
         Analysis::Implicit(request) => {
             let (_, state) = super::newmark::run_implicit(model, &request, sink, progress)?;
             let dt = model.solution.dt.unwrap_or(summary.time_step.used);
-            return Ok(RunReport {
-                summary,
-                state,
-                step_control: StepControl {
-                    changes: 0,
-                    smallest: dt,
-                    largest: dt,
-                },
-            });
+            return Ok(fixed_step(summary, state, dt));
         }
         Analysis::Explicit { equilibrium } => equilibrium,
         // The modal analysis is not a time integration (`solver::modal`).

@@ -183,6 +183,23 @@ fn count(f: &Field, name: &str, default: usize, what: &str, sink: &mut Sink) -> 
     }
 }
 
+/// A relative residual TOL in (0, 1), or `default` when blank (E113 outside).
+fn tolerance(f: &Field, default: f64, sink: &mut Sink) -> f64 {
+    match blank_real(f, sink) {
+        Some(Some(t)) if t > 0.0 && t < 1.0 => t,
+        Some(Some(t)) => {
+            range(
+                f,
+                format!("TOL = {t} is not in (0, 1)"),
+                "a relative residual 0 < TOL < 1 (default 1E-8)",
+                sink,
+            );
+            default
+        }
+        _ => default,
+    }
+}
+
 /// NSTEPS, TOL and MAXIT of a static solution or an initial equilibrium.
 fn static_request(f: &[Field], steps: usize, sink: &mut Sink) -> StaticRequest {
     let mut r = StaticRequest {
@@ -196,18 +213,7 @@ fn static_request(f: &[Field], steps: usize, sink: &mut Sink) -> StaticRequest {
         "a number of load steps >= 1",
         sink,
     );
-    if let Some(Some(t)) = blank_real(&f[2], sink) {
-        if t > 0.0 && t < 1.0 {
-            r.tolerance = t;
-        } else {
-            range(
-                &f[2],
-                format!("TOL = {t} is not in (0, 1)"),
-                "a relative residual 0 < TOL < 1 (default 1E-8)",
-                sink,
-            );
-        }
-    }
+    r.tolerance = tolerance(&f[2], r.tolerance, sink);
     r.max_iterations = count(
         &f[3],
         "MAXIT",
@@ -295,18 +301,7 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
                     );
                 }
             }
-            if let Some(Some(t)) = blank_real(&f[3], sink) {
-                if t > 0.0 && t < 1.0 {
-                    r.tolerance = t;
-                } else {
-                    range(
-                        &f[3],
-                        format!("TOL = {t} is not in (0, 1)"),
-                        "a relative residual 0 < TOL < 1 (default 1E-8)",
-                        sink,
-                    );
-                }
-            }
+            r.tolerance = tolerance(&f[3], r.tolerance, sink);
             r.max_iterations = count(
                 &f[4],
                 "MAXIT",
