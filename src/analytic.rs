@@ -36,7 +36,12 @@ pub fn two_mass_frequency(k: f64, m1: f64, m2: f64) -> f64 {
 /// arithmetic-geometric mean (Abramowitz & Stegun 17.6): K = pi / (2 AGM(1, sqrt(1 - m))).
 pub fn elliptic_k(m: f64) -> f64 {
     let (mut a, mut b) = (1.0f64, (1.0 - m).sqrt());
-    while (a - b).abs() > 1e-16 * a {
+    // The mean converges quadratically; a and b can end one rounding apart and stay
+    // there, so stop at a few ulps (and after a bounded number of steps).
+    for _ in 0..64 {
+        if (a - b).abs() <= 4.0 * f64::EPSILON * a {
+            break;
+        }
         (a, b) = (0.5 * (a + b), (a * b).sqrt());
     }
     PI / (2.0 * a)
@@ -185,6 +190,11 @@ mod tests {
         // Tabulated: T / T0 = 1.017408797595956 at 30 degrees (A&S; Nelson & Olsson 1986).
         let ratio = pendulum_period(1.0, 9.81, PI / 6.0) / (2.0 * PI * (1.0f64 / 9.81).sqrt());
         assert!((ratio - 1.017408797595956).abs() < 1e-12, "{ratio}");
+        // K(1/2) = 1.854074677301372 (A&S table 17.1), and at 90 degrees
+        // T / T0 = 2 K(1/2) / pi = 1.180340599016096.
+        assert!((elliptic_k(0.5) - 1.854074677301372).abs() < 1e-14);
+        let ratio = pendulum_period(1.0, 9.81, PI / 2.0) / (2.0 * PI * (1.0f64 / 9.81).sqrt());
+        assert!((ratio - 1.180340599016096).abs() < 1e-13, "{ratio}");
     }
 
     #[test]

@@ -3,11 +3,14 @@
 //! have their own tuned loop in the solver; every other family goes through
 //! `family::ElementFamily`.
 
+pub mod actuator;
 pub mod beam;
 pub mod coupled_spring;
 pub mod disc;
 pub mod disc_law;
 pub mod family;
+pub mod joint;
+pub mod joint_terms;
 pub mod muscle;
 pub mod muscle_element;
 pub mod relative_motion;
@@ -33,6 +36,8 @@ pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<d
             model, point_of,
         )),
         Box::new(muscle_element::MuscleFamily::new(model, point_of)),
+        Box::new(joint::JointFamily::new(model, point_of)),
+        Box::new(actuator::ActuatorFamily::new(model, point_of)),
     ];
     families.into_iter().filter(|f| !f.is_empty()).collect()
 }

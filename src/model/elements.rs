@@ -13,6 +13,8 @@ pub struct Elements {
     pub discs: Vec<Disc>,
     pub viscoelastic_links: Vec<ViscoelasticLink>,
     pub muscles: Vec<Muscle>,
+    pub joints: Vec<Joint>,
+    pub actuators: Vec<Actuator>,
 }
 
 impl Elements {
@@ -22,6 +24,8 @@ impl Elements {
             && self.discs.is_empty()
             && self.viscoelastic_links.is_empty()
             && self.muscles.is_empty()
+            && self.joints.is_empty()
+            && self.actuators.is_empty()
     }
 
     pub fn len(&self) -> usize {
@@ -30,6 +34,8 @@ impl Elements {
             + self.discs.len()
             + self.viscoelastic_links.len()
             + self.muscles.len()
+            + self.joints.len()
+            + self.actuators.len()
     }
 }
 
@@ -181,5 +187,60 @@ pub struct Muscle {
     /// Active-state tension F(t); `None`: passive (F = 0).
     pub active: Option<TimeFunction>,
     /// Rest length (resolved from the geometry when the card leaves it blank).
+    pub free_length: f64,
+}
+
+/// What a joint leaves free between its two bodies (`Joint::frame` gives its axes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum JointKind {
+    /// Ball and socket: the points stay together, every rotation is free.
+    Spherical,
+    /// Hinge: the points stay together and the bodies turn only about the joint z axis.
+    Revolute,
+    /// Slides along and turns about the joint z axis (of the first body).
+    Cylindrical,
+    /// Cross joint (Hooke): the points stay together; the first body's joint x axis and
+    /// the second body's joint y axis stay perpendicular (the relative twist about z is
+    /// blocked, the two bendings are free).
+    Universal,
+    /// Rigid connection: all six relative motions blocked.
+    Welded,
+}
+
+/// Penalty joint (seed 000: joints as stiff spring-dampers) between two bodies: node 1
+/// on the first body, node 2 on the second, at one place at t = 0. Units: the user's
+/// consistent units (force / length, moment / radian, and their rates).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Joint {
+    pub id: u32,
+    pub nodes: [NodeRef; 2],
+    pub kind: JointKind,
+    /// Joint axes at t = 0 (columns x, y, z; joint -> global); they turn with each body.
+    /// Default: the global axes.
+    pub frame: Matrix3<f64>,
+    /// Penalty stiffness of the blocked translations (force per length).
+    pub translational_stiffness: f64,
+    /// Penalty stiffness of the blocked rotations (moment per radian, at small angles).
+    /// Unused by a spherical joint.
+    pub rotational_stiffness: f64,
+    /// Dampers on the rates of the same constraints (force per velocity, moment per
+    /// angular velocity). Default 0.
+    pub translational_damping: f64,
+    pub rotational_damping: f64,
+}
+
+/// Actuated leg between two nodes: an axial penalty spring-damper whose rest length
+/// follows L0 + stroke(t), so the leg's length follows a prescribed elongation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Actuator {
+    pub id: u32,
+    pub nodes: [NodeRef; 2],
+    /// Axial penalty stiffness (force per length) and damping (force per velocity) on
+    /// L - L(t) and L' - dL/dt.
+    pub stiffness: f64,
+    pub damping: f64,
+    /// Prescribed elongation (length) vs time; `None`: a passive leg held at L0.
+    pub stroke: Option<TimeFunction>,
+    /// Length at zero stroke (resolved from the geometry when the card leaves it blank).
     pub free_length: f64,
 }

@@ -124,6 +124,8 @@ pub(super) fn build(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Elements {
         discs: discs(raw, &frames, refs, sink),
         viscoelastic_links: links(raw, refs, sink),
         muscles: muscles(raw, refs, sink),
+        joints: Vec::new(),
+        actuators: Vec::new(),
     }
 }
 
