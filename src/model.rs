@@ -80,6 +80,98 @@ pub struct Solution {
     pub g_unit: f64,
     /// Element count above which element loops run on several threads. Default 4096.
     pub parallel_threshold: usize,
+    /// What the run computes. Default: the explicit time integration.
+    pub analysis: Analysis,
+}
+
+/// The solution mode (*CONTROL card 3, MODE).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Analysis {
+    /// Explicit central-difference time integration from t = 0 to the end time; with
+    /// `equilibrium`, from the static equilibrium under gravity and the loads at t = 0
+    /// (the prescribed degrees of freedom held at their t = 0 values).
+    Explicit { equilibrium: Option<StaticRequest> },
+    /// Natural frequencies and mode shapes about the initial configuration.
+    Modal(ModalRequest),
+    /// Implicit Newmark integration from t = 0 to the end time with the deck's DT.
+    Implicit(ImplicitRequest),
+    /// Nonlinear static solution along the load path: load step i of n at pseudo-time
+    /// t_i = i TEND / n, with the loads' time functions at t_i and gravity times i / n.
+    Static(StaticRequest),
+}
+
+impl Default for Analysis {
+    fn default() -> Self {
+        Analysis::Explicit { equilibrium: None }
+    }
+}
+
+/// Newmark parameters and Newton iterations of an implicit integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImplicitRequest {
+    /// Newmark beta. Default 0.25 (average acceleration, unconditionally stable).
+    pub beta: f64,
+    /// Newmark gamma. Default 0.5 (no numerical damping).
+    pub gamma: f64,
+    /// Relative residual at which a step has converged. Default 1e-8.
+    pub tolerance: f64,
+    /// Newton iterations per step before the run stops. Default 20.
+    pub max_iterations: usize,
+}
+
+impl Default for ImplicitRequest {
+    fn default() -> Self {
+        ImplicitRequest {
+            beta: 0.25,
+            gamma: 0.5,
+            tolerance: 1e-8,
+            max_iterations: 20,
+        }
+    }
+}
+
+/// Load steps and Newton iterations of a static solution.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StaticRequest {
+    /// Load steps from the unloaded model to the full load. Default 10 (1 for an
+    /// initial equilibrium).
+    pub steps: usize,
+    /// Relative residual at which a load step has converged. Default 1e-8.
+    pub tolerance: f64,
+    /// Newton iterations per load step before the solution stops. Default 25.
+    pub max_iterations: usize,
+}
+
+impl Default for StaticRequest {
+    fn default() -> Self {
+        StaticRequest {
+            steps: 10,
+            tolerance: 1e-8,
+            max_iterations: 25,
+        }
+    }
+}
+
+/// What a modal analysis reports.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModalRequest {
+    /// Number of modes listed, written and animated, lowest first. Default 10.
+    pub modes: usize,
+    /// Largest point displacement in a mode's plot file (length); `None`: a tenth of
+    /// the model's extent at t = 0.
+    pub amplitude: Option<f64>,
+    /// Frames per cycle of a mode's plot file. Default 24.
+    pub frames: usize,
+}
+
+impl Default for ModalRequest {
+    fn default() -> Self {
+        ModalRequest {
+            modes: 10,
+            amplitude: None,
+            frames: 24,
+        }
+    }
 }
 
 #[derive(Debug, Clone, PartialEq)]

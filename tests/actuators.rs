@@ -96,8 +96,8 @@ fn actuator_tangent_matches_finite_differences_while_the_stroke_moves() {
     k.vel[1] = Vec3::new(0.2, -0.1, 0.3);
     let t = f.tangent(0, &k.view());
     let n = numerical_tangent(&mut f, 0, &k, 1e-7);
-    let es = (t.stiffness - n.stiffness).amax() / n.stiffness.amax();
-    let ed = (t.damping - n.damping).amax() / n.damping.amax();
+    let es = (&t.stiffness - &n.stiffness).amax() / n.stiffness.amax();
+    let ed = (&t.damping - &n.damping).amax() / n.damping.amax();
     println!("stiffness relative error {es:.1e}, damping {ed:.1e}");
     assert!(es < 1e-6 && ed < 1e-6, "{es:e} {ed:e}");
 }

@@ -63,7 +63,7 @@ fn family(joints: Vec<Joint>) -> JointFamily {
 /// Loads [f1, m1, f2, m2] of joint 0 at `k`.
 fn loads(f: &mut JointFamily, k: &KinematicsBuffers) -> [Vec3; 4] {
     f.evaluate(&k.view());
-    let l = f.loads(0);
+    let l = f.end_loads(0);
     [l.force[0], l.moment[0], l.force[1], l.moment[1]]
 }
 
@@ -237,7 +237,7 @@ fn serial_and_parallel_evaluation_give_the_same_bits() {
     k.vel[1] = Vec3::new(0.1, 0.0, -0.2);
     let view = k.view();
     let serial_power = f.evaluate(&view);
-    let serial: Vec<_> = (0..n).map(|i| f.loads(i)).collect();
+    let serial: Vec<_> = (0..n).map(|i| f.end_loads(i)).collect();
     let energy = f.energy();
     let parallel_power = f.evaluate(&hsm::elements::family::Kinematics {
         parallel: true,
@@ -246,7 +246,7 @@ fn serial_and_parallel_evaluation_give_the_same_bits() {
     assert_eq!(serial_power.to_bits(), parallel_power.to_bits());
     assert_eq!(energy.to_bits(), f.energy().to_bits());
     for (i, s) in serial.iter().enumerate() {
-        assert_eq!(*s, f.loads(i));
+        assert_eq!(*s, f.end_loads(i));
     }
 }
 

@@ -10,7 +10,7 @@
 //! at constant speed). A passive leg (no stroke) keeps L0.
 
 use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, axial, axial_loads,
+    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads,
     axial_tangent, channel, for_each_element,
 };
 use crate::model::{Curve, Model, NodeRef, TimeFunction, Vec3};
@@ -151,8 +151,8 @@ impl ElementFamily for ActuatorFamily {
     fn id(&self, i: usize) -> u32 {
         self.elements[i].id
     }
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.elements[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.elements[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -164,9 +164,9 @@ impl ElementFamily for ActuatorFamily {
         power
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
         let o = &self.out[i];
-        axial_loads(o.force, &o.u)
+        axial_loads(o.force, &o.u).at(p)
     }
 
     fn commit(&mut self) {
@@ -201,11 +201,11 @@ impl ElementFamily for ActuatorFamily {
         ]);
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
         let a = &self.elements[i];
         let mut o = LegOut::default();
         evaluate_leg(k, a, &self.committed[i], &mut o);
         let dv = k.vel[a.points[1]] - k.vel[a.points[0]];
-        axial_tangent(o.force, a.stiffness, a.damping, o.length, &o.u, &dv)
+        axial_tangent(o.force, a.stiffness, a.damping, o.length, &o.u, &dv).write_into(t);
     }
 }

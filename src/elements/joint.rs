@@ -15,7 +15,7 @@
 //! and the misalignment angle.
 
 use super::family::{
-    Channel, ElementFamily, End, EndLoads, Kinematics, Matrix12, Quantity, Tangent, channel,
+    Channel, ElementFamily, End, EndTangent, Kinematics, Matrix12, Quantity, Tangent, channel,
     for_each_element,
 };
 use super::joint_terms::{TangentPair, TermOut, alignment, dot, perpendicular, point};
@@ -180,8 +180,8 @@ impl ElementFamily for JointFamily {
     fn id(&self, i: usize) -> u32 {
         self.elements[i].id
     }
-    fn points(&self, i: usize) -> [usize; 2] {
-        self.elements[i].points
+    fn points(&self, i: usize) -> &[usize] {
+        &self.elements[i].points
     }
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
@@ -192,12 +192,9 @@ impl ElementFamily for JointFamily {
         power
     }
 
-    fn loads(&self, i: usize) -> EndLoads {
+    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
         let l = &self.out[i].loads;
-        EndLoads {
-            force: [l[0], l[2]],
-            moment: [l[1], l[3]],
-        }
+        (l[2 * p], l[2 * p + 1])
     }
 
     fn energy(&self) -> f64 {
@@ -235,13 +232,14 @@ impl ElementFamily for JointFamily {
         ]);
     }
 
-    fn tangent(&self, i: usize, k: &Kinematics) -> Tangent {
+    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
         let mut pair = (Matrix12::zeros(), Matrix12::zeros());
         let mut o = JointOut::default();
         evaluate_joint(k, &self.elements[i], &mut o, Some(&mut pair));
-        Tangent {
+        EndTangent {
             stiffness: pair.0,
             damping: pair.1,
         }
+        .write_into(t);
     }
 }

@@ -5,10 +5,14 @@
 
 pub mod actuator;
 pub mod beam;
+pub mod bulk_law;
 pub mod coupled_spring;
+pub mod cylinder_volume;
 pub mod disc;
 pub mod disc_law;
 pub mod family;
+pub mod hexahedron_volume;
+pub mod hydrodynamic;
 pub mod joint;
 pub mod joint_terms;
 pub mod muscle;
@@ -36,6 +40,7 @@ pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<d
             model, point_of,
         )),
         Box::new(muscle_element::MuscleFamily::new(model, point_of)),
+        Box::new(hydrodynamic::HydrodynamicFamily::new(model, point_of)),
         Box::new(joint::JointFamily::new(model, point_of)),
         Box::new(actuator::ActuatorFamily::new(model, point_of)),
     ];

@@ -99,6 +99,8 @@ pub struct CentralDifference<'m> {
     damping_power: f64,
     energy0: f64,
     planar: Vec<[f64; 3]>,
+    /// Multiplies gravity (a static solution's load steps ramp it; 1 in a time integration).
+    gravity_factor: f64,
 }
 
 /// The spring forces on point p, summed from zero in incidence order.
@@ -271,6 +273,7 @@ impl<'m> CentralDifference<'m> {
             damping_power: 0.0,
             energy0: 0.0,
             planar: vec![[0.0; 3]; nb],
+            gravity_factor: 1.0,
         };
         s.start();
         s
@@ -293,6 +296,133 @@ impl<'m> CentralDifference<'m> {
         self.point_kinematics();
         self.element_forces();
         self.family_forces(self.time(), 0.0);
+    }
+
+    /// Puts body b at its position at t = 0 plus `displacement[b]`, turned by
+    /// `rotation[b]` (global axes) from its orientation at t = 0, at rest, and evaluates
+    /// the forces there: a mode shape's configuration for the plot file, or a trial
+    /// configuration of a static solution.
+    pub fn impose_configuration(
+        &mut self,
+        displacement: &[Vec3],
+        rotation: &[UnitQuaternion<f64>],
+    ) {
+        for b in 0..self.x.len() {
+            self.x[b] = self.x0[b] + displacement[b];
+            self.q[b] = rotation[b].quaternion() * self.q0[b];
+            self.rot[b] = rotation_matrix(&self.q[b]);
+            for v in [
+                &mut self.v,
+                &mut self.v_pred,
+                &mut self.omega,
+                &mut self.omega_pred,
+            ] {
+                v[b] = Vec3::zeros();
+            }
+            self.m_body[b] = mul_transpose(&self.rot[b], &self.moment[b]);
+        }
+        self.point_kinematics();
+        self.element_forces();
+        self.family_forces(self.time(), 0.0);
+    }
+
+    /// Puts every body at its position at t = 0 plus `displacement[b]`, turned by
+    /// `rotation[b]` from t = 0, moving with `velocity[b]` and `omega[b]` (global axes),
+    /// and evaluates every force there at time `t`, the families' internal states
+    /// advanced by `dt` from their last commit (an implicit integrator's trial state).
+    /// The body resultants are then in `force` and `moment`.
+    #[allow(clippy::too_many_arguments)]
+    pub fn impose_motion(
+        &mut self,
+        t: f64,
+        dt: f64,
+        displacement: &[Vec3],
+        rotation: &[UnitQuaternion<f64>],
+        velocity: &[Vec3],
+        omega: &[Vec3],
+    ) {
+        for b in 0..self.x.len() {
+            self.x[b] = self.x0[b] + displacement[b];
+            self.q[b] = rotation[b].quaternion() * self.q0[b];
+            self.rot[b] = rotation_matrix(&self.q[b]);
+            (self.v[b], self.v_pred[b]) = (velocity[b], velocity[b]);
+            (self.omega[b], self.omega_pred[b]) = (omega[b], omega[b]);
+        }
+        self.point_kinematics();
+        self.element_forces();
+        self.family_forces(t, dt);
+        self.body_forces(t);
+    }
+
+    /// Accepts the families' internal states of the last evaluation (an implicit step
+    /// that has converged).
+    pub fn commit_families(&mut self) {
+        self.commit();
+    }
+
+    /// Power of the dampers in the last evaluation.
+    pub fn damping_power(&self) -> f64 {
+        self.damping_power
+    }
+
+    /// Sets what `fill_state` reports that the explicit step would otherwise keep: the
+    /// step count and time, the bodies' accelerations and reactions, and the energy
+    /// terms accumulated by another integrator.
+    pub fn set_reported(
+        &mut self,
+        step: u64,
+        t: f64,
+        acceleration: &[Vec3],
+        alpha: &[Vec3],
+        work: [f64; 3],
+    ) {
+        self.step = step;
+        self.step_base = step;
+        self.t_base = t;
+        self.a.copy_from_slice(acceleration);
+        self.alpha.copy_from_slice(alpha);
+        // What the constraints add to the element and external loads (zero, to the
+        // integrator's tolerance, on free bodies).
+        for b in 0..self.x.len() {
+            let j = self.world_inertia(b);
+            let w = self.omega[b];
+            self.reaction_force[b] = self.mass[b] * acceleration[b] - self.force[b];
+            self.reaction_moment[b] = j * alpha[b] + w.cross(&(j * w)) - self.moment[b];
+        }
+        [self.work_external, self.work_reaction, self.dissipated] = work;
+    }
+
+    /// The force and moment on every body (elements, gravity times `gravity_factor`, and
+    /// the loads at time `t`) in the configuration of the last `impose_configuration`:
+    /// the residual of a static solution, zero on the free degrees of freedom at an
+    /// equilibrium.
+    pub fn static_resultants(&mut self, t: f64, gravity_factor: f64) -> (&[Vec3], &[Vec3]) {
+        self.gravity_factor = gravity_factor;
+        self.body_forces(t);
+        self.gravity_factor = 1.0;
+        (&self.force, &self.moment)
+    }
+
+    /// Body b's inertia tensor about its centre in global axes, as it is turned now.
+    pub fn world_inertia(&self, b: usize) -> Mat3 {
+        self.rot[b] * Mat3::from_diagonal(&self.inertia[b]) * self.rot[b].transpose()
+    }
+
+    /// Restarts the time integration at t = 0 from the configuration of the last
+    /// `impose_configuration` (an initial equilibrium) with the deck's initial
+    /// velocities: the families' state there is committed and the energies restart.
+    pub fn start_from_configuration(&mut self) {
+        for (b, body) in self.model.bodies.iter().enumerate() {
+            self.v[b] = body.velocity;
+            self.omega[b] = body.angular_velocity;
+        }
+        self.step = 0;
+        self.t_base = 0.0;
+        self.step_base = 0;
+        self.work_external = 0.0;
+        self.work_reaction = 0.0;
+        self.dissipated = 0.0;
+        self.start();
     }
 
     /// Run element loops on rayon's pool regardless of the model's threshold (tests, benchmarks).
@@ -724,7 +854,7 @@ impl<'m> CentralDifference<'m> {
 
     /// Element forces gathered on bodies, plus gravity and applied loads.
     fn body_forces(&mut self, t: f64) {
-        let g = self.model.solution.gravity;
+        let g = self.gravity_factor * self.model.solution.gravity;
         // Without gravity and loads the external forces stay zero from `new`.
         if self.has_external {
             for b in 0..self.x.len() {

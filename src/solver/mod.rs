@@ -4,9 +4,13 @@ pub mod central_difference;
 pub mod dof;
 pub mod ftz;
 pub mod kernels;
+pub mod linearised;
+pub mod modal;
+pub mod newmark;
 pub mod points;
 pub mod rotation;
 pub mod run;
+pub mod statics;
 pub mod timestep;
 
 pub use central_difference::CentralDifference;

@@ -24,6 +24,23 @@ pub const CONTROL2: &[Spec] = &[
     real("GUNIT"),
     int("NPAR"),
 ];
+/// *CONTROL card 3 for each solution mode: the mode and its parameters.
+pub const CONTROL3_MODAL: &[Spec] = &[text("MODE", 10), int("NMODES"), real("AMPL"), int("NFRAME")];
+pub const CONTROL3_IMPLICIT: &[Spec] = &[
+    text("MODE", 10),
+    real("BETA"),
+    real("GAMMA"),
+    real("TOL"),
+    int("MAXIT"),
+];
+pub const CONTROL3_STATIC: &[Spec] = &[text("MODE", 10), int("NSTEPS"), real("TOL"), int("MAXIT")];
+pub const CONTROL3_EXPLICIT: &[Spec] = &[
+    text("MODE", 10),
+    int("NSTEPS"),
+    real("TOL"),
+    int("MAXIT"),
+    int("EQUIL"),
+];
 pub const PRIMARY1: &[Spec] = &[
     int("ID"),
     real("X"),
@@ -237,3 +254,30 @@ pub const MUSCLE1: &[Spec] = &[
     real("TSTART"),
 ];
 pub const MUSCLE2: &[Spec] = &[real("KSE"), real("KLT"), real("B1"), real("B2")];
+pub const HYDRO1: &[Spec] = &[
+    int("ID"),
+    int("SHAPE"),
+    real("K"),
+    int("LCID"),
+    real("C"),
+    int("COMP"),
+    real("V0"),
+];
+pub const HYDRO_HEX: &[Spec] = &[
+    int("N1"),
+    int("N2"),
+    int("N3"),
+    int("N4"),
+    int("N5"),
+    int("N6"),
+    int("N7"),
+    int("N8"),
+];
+pub const HYDRO_CYL: &[Spec] = &[
+    int("N1"),
+    int("N2"),
+    real("AREA"),
+    real("NX"),
+    real("NY"),
+    real("NZ"),
+];
