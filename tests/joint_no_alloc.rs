@@ -22,7 +22,11 @@ const KINDS: [JointKind; 5] = [
 fn column(n: usize) -> Model {
     let mut mb = ModelBuilder::new("joint column", 1.0, Some(1e-5));
     for i in 0..=n {
-        mb.body(Vec3::new(0.0, 0.0, 0.015 * i as f64), 0.25, Mat3::identity() * 2e-4);
+        mb.body(
+            Vec3::new(0.0, 0.0, 0.015 * i as f64),
+            0.25,
+            Mat3::identity() * 2e-4,
+        );
     }
     mb.model.bodies[0].fixed = [true; 6];
     mb.model.bodies[n].velocity = Vec3::new(0.1, 0.0, 0.05);

@@ -79,7 +79,11 @@ fn tilted_frame() -> Mat3 {
 #[test]
 fn free_motions_of_every_joint_type_carry_no_load() {
     let e0 = tilted_frame();
-    let (x, y, z) = (e0.column(0).into_owned(), e0.column(1).into_owned(), e0.column(2));
+    let (x, y, z) = (
+        e0.column(0).into_owned(),
+        e0.column(1).into_owned(),
+        e0.column(2),
+    );
     let z = z.into_owned();
     let ra = rotation_of(&Vec3::new(-1.1, 0.5, 2.0));
     let mut worst = 0.0f64;
@@ -169,7 +173,11 @@ fn blocked_motions_are_resisted_with_the_closed_form_penalty() {
             // Energy kr (1 - cos phi), also for the welded joint's triad.
             _ => -kr * phi.sin() * x,
         };
-        assert!(close(l[3], expected), "{kind:?}: {:?} vs {expected:?}", l[3]);
+        assert!(
+            close(l[3], expected),
+            "{kind:?}: {:?} vs {expected:?}",
+            l[3]
+        );
         assert!(close(l[2], Vec3::zeros()));
         // A twist t about z: blocked by the universal (kr sin t cos t) and the welded
         // joint (kr sin t); free for the others.
@@ -181,7 +189,11 @@ fn blocked_motions_are_resisted_with_the_closed_form_penalty() {
             JointKind::Welded => -kr * t.sin() * z,
             _ => Vec3::zeros(),
         };
-        assert!(close(l[3], expected), "{kind:?}: {:?} vs {expected:?}", l[3]);
+        assert!(
+            close(l[3], expected),
+            "{kind:?}: {:?} vs {expected:?}",
+            l[3]
+        );
         println!("{kind:?}: blocked loads as the closed forms to 1e-12");
     }
 }
@@ -296,7 +308,12 @@ fn pendulum_on_a_spherical_joint_swings_with_the_exact_large_amplitude_period() 
     add_joint(
         &mut mb,
         Vec3::zeros(),
-        joint(JointKind::Spherical, Mat3::identity(), (kt, 0.0), (0.0, 0.0)),
+        joint(
+            JointKind::Spherical,
+            Mat3::identity(),
+            (kt, 0.0),
+            (0.0, 0.0),
+        ),
     );
     let model = mb.build();
     let mut cd = CentralDifference::new(&model, dt);
@@ -392,7 +409,12 @@ fn critical_step_of_a_mass_on_a_spherical_joint_is_two_over_omega() {
     add_joint(
         &mut mb,
         Vec3::zeros(),
-        joint(JointKind::Spherical, Mat3::identity(), (kt, 0.0), (0.0, 0.0)),
+        joint(
+            JointKind::Spherical,
+            Mat3::identity(),
+            (kt, 0.0),
+            (0.0, 0.0),
+        ),
     );
     let model: Model = mb.build();
     let est = hsm::solver::timestep::estimate(&model);

@@ -23,11 +23,11 @@
 //! springs' lateral stiffness (it was tried: 2.3e-2 and 5.3e-2 of the payload).
 
 use hsm::builder::ModelBuilder;
+use hsm::elements::family::rotation_of;
 use hsm::model::{
     Actuator, AppliedLoad, Extrapolation, Joint, JointKind, Mat3, Model, NodeRef, Vec3,
 };
 use hsm::solver::CentralDifference;
-use hsm::elements::family::rotation_of;
 use nalgebra::{Matrix6, Vector6};
 
 const H: f64 = 0.01;
@@ -109,7 +109,9 @@ fn segment(stroke: f64) -> Segment {
         .joints
         .push(joint(1, JointKind::Cylindrical, [a, b]));
     let (a, b) = (mb.node(c, centre), mb.node(l1, centre));
-    mb.elements().joints.push(joint(2, JointKind::Spherical, [a, b]));
+    mb.elements()
+        .joints
+        .push(joint(2, JointKind::Spherical, [a, b]));
     let step = mb.curve(&[0.0, 1.0], &[1.0, 1.0], Extrapolation::Hold);
     mb.model.loads.push(AppliedLoad {
         node: NodeRef::Primary(l1),
@@ -144,8 +146,16 @@ fn loads_on_l1(s: &Segment, q: &Vector6<f64>) -> (Vector6<f64>, Vec<f64>, Vec<f6
         total += Vector6::new(f.x, f.y, f.z, m.x, m.y, m.z);
         t
     };
-    let springs = s.springs.iter().map(|(lo, up, k)| axial(lo, up, *k, 0.0)).collect();
-    let legs = s.legs.iter().map(|(lo, up, k, e)| axial(lo, up, *k, *e)).collect();
+    let springs = s
+        .springs
+        .iter()
+        .map(|(lo, up, k)| axial(lo, up, *k, 0.0))
+        .collect();
+    let legs = s
+        .legs
+        .iter()
+        .map(|(lo, up, k, e)| axial(lo, up, *k, *e))
+        .collect();
     let joint = -0.5 * K_JOINT * Vec3::new(u.x, u.y, 0.0);
     total += Vector6::new(joint.x, joint.y, 0.0, 0.0, 0.0, 0.0);
     (total, springs, legs, joint)
@@ -172,7 +182,10 @@ fn equilibrium(s: &Segment) -> (Vec<f64>, Vec<f64>, Vec3) {
         q -= jac.lu().solve(&res).expect("the segment is stable");
     }
     let (res, springs, legs, joint) = loads_on_l1(s, &q);
-    assert!(res.norm() < 1e-9 * PAYLOAD, "Newton did not converge: {res:?}");
+    assert!(
+        res.norm() < 1e-9 * PAYLOAD,
+        "Newton did not converge: {res:?}"
+    );
     (springs, legs, joint)
 }
 

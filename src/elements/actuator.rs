@@ -10,8 +10,8 @@
 //! at constant speed). A passive leg (no stroke) keeps L0.
 
 use super::family::{
-    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads,
-    axial_tangent, channel, for_each_element,
+    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
+    channel, for_each_element,
 };
 use crate::model::{Curve, Model, NodeRef, TimeFunction, Vec3};
 
@@ -120,7 +120,8 @@ fn evaluate_leg(k: &Kinematics, a: &Element, committed: &Committed, out: &mut Le
     let (prescribed, prescribed_rate) = a.prescribed(k.curves, k.time);
     let (error, slip) = (length - prescribed, rate - prescribed_rate);
     let force = a.stiffness * error + a.damping * slip;
-    let work = committed.work - 0.5 * (committed.force + force) * (prescribed - committed.prescribed);
+    let work =
+        committed.work - 0.5 * (committed.force + force) * (prescribed - committed.prescribed);
     *out = LegOut {
         length,
         u,

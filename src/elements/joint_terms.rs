@@ -11,8 +11,10 @@
 //!   G = [-P, M(d), P, 0] with M(y) = (a.y)[a] + a y^T [a];
 //! - alignment:     g = b - a  (energy k (1 - a.b) for unit vectors), G = [0, [a], 0, -[b]];
 //! - dot:           g = a . b  (keeps a and b perpendicular), G = [0, (a x b)^T, 0, (b x a)^T].
+//!
 //! Every term's loads derive from its energy, balance as a whole and vanish under a
-//! rigid motion of the pair; `tests` checks the tangents against finite differences.
+//! rigid motion of the pair; tests/joints.rs checks the tangents against finite
+//! differences.
 
 use super::family::{End, Matrix12};
 use crate::model::{Mat3, Vec3};
@@ -120,8 +122,7 @@ pub fn perpendicular(
         put(&mut rate_jac, 0, &-n);
         put(&mut rate_jac, 6, &n);
         let so = skew(&om) * sa;
-        let by_theta = m_of(&a, &w) - s * (d.transpose() * sa) + a.dot(&d) * so
-            - d.dot(&s) * sa
+        let by_theta = m_of(&a, &w) - s * (d.transpose() * sa) + a.dot(&d) * so - d.dot(&s) * sa
             + a * (d.transpose() * so);
         put(&mut rate_jac, 3, &by_theta);
     }
