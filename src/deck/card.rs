@@ -72,6 +72,8 @@ pub const KEYWORDS: &[&str] = &[
     "SOLID3",
     "MUSCLE",
     "HYDRODYNAMIC",
+    "JOINT",
+    "ACTUATOR",
     "PRESCRIBED MOTION",
     "INITIAL VELOCITY",
     "LOAD",
@@ -96,6 +98,8 @@ pub const GROUP_NAMES: &[&str] = &[
     "*SOLID3",
     "*MUSCLE",
     "*HYDRODYNAMIC",
+    "*JOINT",
+    "*ACTUATOR",
     "*PRESCRIBED MOTION",
     "*INITIAL VELOCITY",
     "*LOAD",
@@ -114,7 +118,7 @@ pub fn group_name(keyword: &str) -> &'static str {
 }
 
 /// Groups reserved for later versions: an error "not supported yet" (E109).
-pub const RESERVED: &[&str] = &["SURFACE", "JOINT", "ACTUATOR"];
+pub const RESERVED: &[&str] = &["SURFACE"];
 
 fn is_plain(c: char) -> bool {
     c == ' ' || c.is_ascii_graphic()

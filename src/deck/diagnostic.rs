@@ -301,6 +301,16 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "give a non-zero normal NX NY NZ, or leave all three blank for the direction from N1 to N2",
     ),
     (
+        "E260",
+        "joint whose two nodes are not at one place at t = 0",
+        "put node 2 where node 1 is (within 1e-6 of their distance from the origin): a joint is assembled at t = 0",
+    ),
+    (
+        "E261",
+        "joint with a rotational penalty KR that is not positive",
+        "give KR > 0 (moment per radian) for a revolute, cylindrical, universal or welded joint",
+    ),
+    (
         "E270",
         "unknown solution mode on *CONTROL card 3",
         "write EXPLICIT (or leave MODE blank) for the explicit time integration, IMPLICIT for Newmark's implicit integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
@@ -369,6 +379,16 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "W312",
         "hydrodynamic pressure curve not zero at zero compression",
         "start the pressure curve at (0, 0), or accept a fluid under pressure at V0",
+    ),
+    (
+        "W315",
+        "rotational penalty of a spherical joint is ignored",
+        "leave KR and CR blank for a spherical joint",
+    ),
+    (
+        "W316",
+        "actuator with zero stiffness carries no force",
+        "K > 0 for a leg that drives or holds; K = 0 is a free (unactuated) leg",
     ),
 ];
 

@@ -8,8 +8,8 @@ use super::super::groups::{
 use super::define;
 use super::refs::Refs;
 use crate::model::{
-    Beam, BulkResponse, CoupledSpring, Disc, DiscDof, DiscResponse, Elements, FluidShape,
-    Hydrodynamic, Mat3, Muscle, NodeRef, SectionOrientation, Vec3, ViscoelasticLink,
+    Actuator, Beam, BulkResponse, CoupledSpring, Disc, DiscDof, DiscResponse, Elements, FluidShape,
+    Hydrodynamic, Joint, Mat3, Muscle, NodeRef, SectionOrientation, Vec3, ViscoelasticLink,
 };
 use std::collections::HashMap;
 
@@ -127,8 +127,8 @@ pub(super) fn build(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Elements {
         viscoelastic_links: links(raw, refs, sink),
         muscles: muscles(raw, refs, sink),
         hydrodynamics: hydrodynamics(raw, refs, sink),
-        joints: Vec::new(),
-        actuators: Vec::new(),
+        joints: joints(raw, &frames, refs, sink),
+        actuators: actuators(raw, refs, sink),
     }
 }
 
@@ -553,4 +553,82 @@ fn span_locs(first: &Loc, last: &Loc) -> Loc {
         field: "N1-N8",
         ..first.clone()
     }
+}
+
+/// The joints: ids (E220), nodes (E204) on two bodies (E224), the frame (E222), and the
+/// two nodes at one place at t = 0 (E260, within 1e-6 of their distance from the origin).
+fn joints(raw: &Raw, frames: &Frames, refs: &mut Refs, sink: &mut Sink) -> Vec<Joint> {
+    let mut ids = Ids::new();
+    let mut out = Vec::new();
+    for j in &raw.joints {
+        let nodes = ends(&j.ends, &mut ids, "joint", refs, sink);
+        let frame = frames.get(j.frame, &j.frame_loc, sink);
+        let Some(nodes) = nodes else { continue };
+        if let (Some(a), Some(b)) = (refs.position(nodes[0]), refs.position(nodes[1])) {
+            let gap = (b - a).norm();
+            if gap > 1e-6 * a.norm().max(b.norm()) {
+                sink.error(
+                    "E260",
+                    &j.ends.node_locs[1],
+                    format!(
+                        "joint {}: nodes {} and {} are {gap:e} apart at t = 0",
+                        j.ends.name(),
+                        j.ends.nodes[0].unwrap_or(0),
+                        j.ends.nodes[1].unwrap_or(0)
+                    ),
+                    "node 2 where node 1 is: a joint is assembled at t = 0",
+                );
+                continue;
+            }
+        }
+        let (Some(kind), Some(frame), Some([kt, kr, ct, cr])) = (j.kind, frame, j.penalties) else {
+            continue;
+        };
+        out.push(Joint {
+            id: j.ends.id.unwrap_or(0),
+            nodes,
+            kind,
+            frame,
+            translational_stiffness: kt,
+            rotational_stiffness: kr,
+            translational_damping: ct,
+            rotational_damping: cr,
+        });
+    }
+    out
+}
+
+/// The actuated legs: ids (E220), nodes (E204) on two bodies (E224), the stroke's
+/// curve (E212), the length at zero stroke (blank: the distance at t = 0; E207 if zero).
+fn actuators(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Vec<Actuator> {
+    let mut ids = Ids::new();
+    let mut out = Vec::new();
+    for a in &raw.actuators {
+        let nodes = ends(&a.ends, &mut ids, "actuator", refs, sink);
+        let stroke = a.stroke.as_ref().map(|f| refs.function(f, sink));
+        let Some(nodes) = nodes else { continue };
+        let l0 = free_length(
+            a.free_length,
+            &a.free_length_loc,
+            &a.ends,
+            nodes,
+            "actuator",
+            refs,
+            sink,
+        );
+        let stroke = match stroke {
+            None => None,
+            Some(Some(f)) => Some(f),
+            Some(None) => continue,
+        };
+        out.push(Actuator {
+            id: a.ends.id.unwrap_or(0),
+            nodes,
+            stiffness: a.stiffness,
+            damping: a.damping,
+            stroke,
+            free_length: l0,
+        });
+    }
+    out
 }

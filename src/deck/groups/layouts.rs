@@ -254,6 +254,19 @@ pub const MUSCLE1: &[Spec] = &[
     real("TSTART"),
 ];
 pub const MUSCLE2: &[Spec] = &[real("KSE"), real("KLT"), real("B1"), real("B2")];
+pub const JOINT1: &[Spec] = &[int("ID"), int("N1"), int("N2"), int("TYPE"), int("CID")];
+pub const JOINT2: &[Spec] = &[real("KT"), real("KR"), real("CT"), real("CR")];
+pub const ACTUATOR1: &[Spec] = &[
+    int("ID"),
+    int("N1"),
+    int("N2"),
+    real("L0"),
+    int("LCID"),
+    real("SF"),
+    real("TSF"),
+    real("TSTART"),
+];
+pub const ACTUATOR2: &[Spec] = &[real("K"), real("C")];
 pub const HYDRO1: &[Spec] = &[
     int("ID"),
     int("SHAPE"),

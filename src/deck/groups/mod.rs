@@ -1,6 +1,7 @@
 //! Card groups: the card layouts of every group and their field-level checks.
 //! Produces raw records (user ids, values, locations); `check` resolves them.
 
+mod actuator;
 mod beam;
 mod control;
 mod curve;
@@ -9,6 +10,7 @@ mod ends;
 mod fields;
 mod frame;
 mod hydrodynamic;
+mod joint;
 mod layouts;
 mod motion;
 mod muscle;
@@ -18,11 +20,13 @@ mod solid3;
 mod spring;
 mod spring6;
 
+pub use actuator::RawActuator;
 pub use beam::{RawBeam, RawOrientation};
 pub use disc::{RawDisc, RawResponse};
 pub use ends::RawEnds;
 pub use frame::{RawFrame, parallel};
 pub use hydrodynamic::{RawFluidShape, RawHydrodynamic};
+pub use joint::RawJoint;
 pub use muscle::RawMuscle;
 pub use solid3::RawSolid3;
 pub use spring6::RawSpring6;
@@ -180,6 +184,8 @@ pub struct Raw {
     pub solids3: Vec<RawSolid3>,
     pub muscles: Vec<RawMuscle>,
     pub hydrodynamics: Vec<RawHydrodynamic>,
+    pub joints: Vec<RawJoint>,
+    pub actuators: Vec<RawActuator>,
     /// First header card of the deck (where deck-level messages point).
     pub first_card: Option<Loc>,
 }
@@ -227,6 +233,8 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             "SOLID3" => solid3::solid3(s, &mut raw, sink),
             "MUSCLE" => muscle::muscle(s, &mut raw, sink),
             "HYDRODYNAMIC" => hydrodynamic::hydrodynamic(s, &mut raw, sink),
+            "JOINT" => joint::joint(s, &mut raw, sink),
+            "ACTUATOR" => actuator::actuator(s, &mut raw, sink),
             _ => {}
         }
     }

@@ -22,7 +22,7 @@ pub struct RawMuscle {
 }
 
 /// LCID SF TSF TSTART from `f[0..4]`; LCID blank or 0: passive.
-fn active(f: &[Field], sink: &mut Sink) -> Option<RawFunction> {
+pub(super) fn active(f: &[Field], sink: &mut Sink) -> Option<RawFunction> {
     let curve = opt_id(&f[0], sink).flatten();
     let value_scale = opt_real(&f[1], 1.0, sink).unwrap_or(1.0);
     let ts = opt_real(&f[2], 1.0, sink);
