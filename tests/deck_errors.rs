@@ -537,6 +537,24 @@ const CASES: &[Case] = &[
         "hydrodynamic 1: the plate normal is zero",
     ),
     (
+        "e260_joint_nodes_apart",
+        "E260",
+        16,
+        29,
+        "*JOINT",
+        "N2",
+        "joint 1: nodes 11 and 22 are 1.000e-1 apart at t = 0",
+    ),
+    (
+        "e261_joint_kr_not_positive",
+        "E261",
+        17,
+        19,
+        "*JOINT",
+        "KR",
+        "joint 1: KR = 0, its blocked rotations would be free",
+    ),
+    (
         "w301_same_body",
         "W301",
         17,
@@ -662,6 +680,24 @@ const CASES: &[Case] = &[
         "LCID",
         "hydrodynamic 1: pressure curve 1 is 1e5 at zero compression: the fluid is under pressure at V0",
     ),
+    (
+        "w315_spherical_joint_kr",
+        "W315",
+        17,
+        18,
+        "*JOINT",
+        "KR",
+        "joint 1 is spherical: its rotations are free and KR is ignored",
+    ),
+    (
+        "w316_free_actuator",
+        "W316",
+        17,
+        9,
+        "*ACTUATOR",
+        "K",
+        "actuator 1 has K = 0: it carries no force and only reports its length",
+    ),
 ];
 
 fn check(d: &Diagnostic, c: &Case) {
@@ -697,7 +733,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 59);
+    assert_eq!(seen, 61);
 }
 
 #[test]
@@ -710,7 +746,7 @@ fn every_warning_deck_reads_with_exactly_its_warning() {
         check(&l.warnings[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 12);
+    assert_eq!(seen, 14);
 }
 
 #[test]

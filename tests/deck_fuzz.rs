@@ -19,7 +19,7 @@ impl Rng {
 }
 
 const ALPHABET: &[u8] =
-    b" 0123456789.,+-eEdD*$\t\n\r\xff\xc3\xa9xyzPRIMARYNODESPRINGCURVEBEAMDISCFRAMESOLID3SPRING6MUSCLEHYDRODYNAMIC_";
+    b" 0123456789.,+-eEdD*$\t\n\r\xff\xc3\xa9xyzPRIMARYNODESPRINGCURVEBEAMDISCFRAMESOLID3SPRING6MUSCLEHYDRODYNAMICJOINTACTUATOR_";
 
 fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
     let mut v = src.to_vec();
@@ -98,6 +98,7 @@ fn mutated_decks_never_panic() {
         "ligament_creep",
         "muscle_isometric",
         "nucleus_compression",
+        "lumbar_parallel_segment",
     ] {
         seeds.push(std::fs::read(root.join(format!("decks/{deck}.hsm"))).unwrap());
     }

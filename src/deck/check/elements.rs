@@ -571,7 +571,7 @@ fn joints(raw: &Raw, frames: &Frames, refs: &mut Refs, sink: &mut Sink) -> Vec<J
                     "E260",
                     &j.ends.node_locs[1],
                     format!(
-                        "joint {}: nodes {} and {} are {gap:e} apart at t = 0",
+                        "joint {}: nodes {} and {} are {gap:.3e} apart at t = 0",
                         j.ends.name(),
                         j.ends.nodes[0].unwrap_or(0),
                         j.ends.nodes[1].unwrap_or(0)
