@@ -104,6 +104,8 @@ fn element_counts(e: &hsm::model::Elements) -> String {
         (e.viscoelastic_links.len(), "viscoelastic links"),
         (e.muscles.len(), "muscles"),
         (e.hydrodynamics.len(), "hydrodynamic elements"),
+        (e.joints.len(), "joints"),
+        (e.actuators.len(), "actuators"),
     ];
     families
         .iter()

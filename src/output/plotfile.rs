@@ -40,6 +40,8 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("solid3", "VL"),
     ("muscle", "MU"),
     ("hydrodynamic", "HY"),
+    ("joint", "JT"),
+    ("actuator", "AC"),
 ];
 
 /// Header view of one body: user id and centre of gravity at t = 0
@@ -88,7 +90,8 @@ pub struct PlotChannel {
 /// An element family in the header (version 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotFamily {
-    /// "beam", "spring6", "disc", "solid3", "muscle" or "hydrodynamic".
+    /// "beam", "spring6", "disc", "solid3", "muscle", "hydrodynamic", "joint" or
+    /// "actuator".
     pub name: String,
     /// "BM", "CS", "DS", "VL" or "MU".
     pub prefix: String,
@@ -293,6 +296,8 @@ fn model_elements(model: &Model) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
         listed(&e.viscoelastic_links, |x| (x.id, &x.nodes)),
         listed(&e.muscles, |x| (x.id, &x.nodes)),
         listed(&e.hydrodynamics, |x| (x.id, x.nodes())),
+        listed(&e.joints, |x| (x.id, &x.nodes)),
+        listed(&e.actuators, |x| (x.id, &x.nodes)),
     ]
 }
 

@@ -17,14 +17,16 @@ pub const OUTLINE: RGBColor = RGBColor(25, 25, 25);
 /// Everything of the undeformed configuration when drawn under the deformed one.
 pub const UNDEFORMED: RGBColor = RGBColor(185, 185, 185);
 /// Element families in `plotfile::FAMILIES` order: beam, spring6, disc, solid3, muscle,
-/// hydrodynamic.
-pub const FAMILY_COLOURS: [RGBColor; 6] = [
+/// hydrodynamic, joint, actuator.
+pub const FAMILY_COLOURS: [RGBColor; 8] = [
     RGBColor(230, 120, 20),
     RGBColor(140, 60, 170),
     RGBColor(150, 100, 40),
     RGBColor(0, 150, 150),
     RGBColor(160, 30, 80),
     RGBColor(30, 110, 220),
+    RGBColor(200, 40, 40),
+    RGBColor(60, 150, 60),
 ];
 
 /// How a configuration is drawn in a panel.

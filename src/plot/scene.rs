@@ -49,7 +49,7 @@ impl EndIndex {
 pub enum LineKind {
     Spring,
     /// An element of the family `plotfile::FAMILIES[i]` (beam, spring6, disc, solid3,
-    /// muscle, hydrodynamic).
+    /// muscle, hydrodynamic, joint, actuator).
     Element(usize),
 }
 

@@ -235,5 +235,55 @@ pub(super) fn write_elements(w: &mut impl Write, model: &Model) -> io::Result<()
             pairs(w, &[("C", h.viscosity), ("V0", h.reference_volume)])?;
         }
     }
+    if !e.joints.is_empty() {
+        writeln!(w)?;
+        writeln!(w, "  joints: {}  (penalty)", e.joints.len())?;
+        for j in &e.joints {
+            let kind = format!("{:?}", j.kind).to_lowercase();
+            writeln!(w, "     joint {}  {}  {kind}", j.id, ends(&j.nodes))?;
+            let z = j.frame.column(2);
+            writeln!(
+                w,
+                "         z axis ({}, {}, {})",
+                Sci(z.x),
+                Sci(z.y),
+                Sci(z.z)
+            )?;
+            pairs(
+                w,
+                &[
+                    ("KT", j.translational_stiffness),
+                    ("KR", j.rotational_stiffness),
+                    ("CT", j.translational_damping),
+                    ("CR", j.rotational_damping),
+                ],
+            )?;
+        }
+    }
+    if !e.actuators.is_empty() {
+        writeln!(w)?;
+        writeln!(
+            w,
+            "  actuators: {}  (legs with prescribed stroke)",
+            e.actuators.len()
+        )?;
+        for a in &e.actuators {
+            let stroke = match &a.stroke {
+                Some(f) => format!(
+                    "stroke curve {} scale {} time scale {} start {}",
+                    model.curves[f.curve].id,
+                    Sci(f.value_scale).to_string().trim(),
+                    Sci(f.time_scale).to_string().trim(),
+                    Sci(f.time_start).to_string().trim()
+                ),
+                None => "no stroke".into(),
+            };
+            writeln!(w, "     actuator {}  {}  {stroke}", a.id, ends(&a.nodes))?;
+            pairs(
+                w,
+                &[("K", a.stiffness), ("C", a.damping), ("L0", a.free_length)],
+            )?;
+        }
+    }
     Ok(())
 }
