@@ -23,7 +23,9 @@ fn every_family_is_built_and_evaluated() {
             "disc",
             "solid3",
             "muscle",
-            "hydrodynamic"
+            "hydrodynamic",
+            "joint",
+            "actuator"
         ]
     );
     for f in s.families() {

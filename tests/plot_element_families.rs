@@ -1,5 +1,5 @@
 //! Every element family reaches the pictures: a chain joined by one element of each of
-//! the six families (hsm::builder::element_chain, ElementKind::All) is run by the solver
+//! the eight families (hsm::builder::element_chain, ElementKind::All) is run by the solver
 //! into a version-2 plot file, which lists each family with every element's two ends;
 //! the scene draws one line per element between the right points, and each frame holds
 //! the channels the solver reported (none for a family the solver does not evaluate on
@@ -50,7 +50,7 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
     let expected: Vec<&str> = FAMILIES.iter().map(|f| f.0).collect();
     assert_eq!(names, expected);
     let e = &model.elements;
-    let model_ends: [Vec<Vec<hsm::model::NodeRef>>; 6] = [
+    let model_ends: [Vec<Vec<hsm::model::NodeRef>>; 8] = [
         e.beams.iter().map(|x| x.nodes.to_vec()).collect(),
         e.coupled_springs.iter().map(|x| x.nodes.to_vec()).collect(),
         e.discs.iter().map(|x| x.nodes.to_vec()).collect(),
@@ -60,6 +60,8 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
             .collect(),
         e.muscles.iter().map(|x| x.nodes.to_vec()).collect(),
         e.hydrodynamics.iter().map(|x| x.nodes().to_vec()).collect(),
+        e.joints.iter().map(|x| x.nodes.to_vec()).collect(),
+        e.actuators.iter().map(|x| x.nodes.to_vec()).collect(),
     ];
     let label = |n: hsm::model::NodeRef| match n {
         hsm::model::NodeRef::Primary(b) => PlotEnd::Body(model.bodies[b].id),
@@ -122,5 +124,6 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
         assert_eq!((s.a, s.b), (point(a), point(b)));
         n += 1;
     }
-    assert_eq!(n, 5 * N + 12 * N);
+    // Seven two-point families and the hexahedron's twelve edges.
+    assert_eq!(n, 7 * N + 12 * N);
 }

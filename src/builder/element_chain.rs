@@ -14,18 +14,22 @@ pub enum ElementKind {
     ViscoelasticLink,
     Muscle,
     Hydrodynamic,
+    Joint,
+    Actuator,
     /// Every family at once, one element of each between each pair of bodies.
     All,
 }
 
 impl ElementKind {
-    pub const FAMILIES: [ElementKind; 6] = [
+    pub const FAMILIES: [ElementKind; 8] = [
         ElementKind::Beam,
         ElementKind::CoupledSpring,
         ElementKind::Disc,
         ElementKind::ViscoelasticLink,
         ElementKind::Muscle,
         ElementKind::Hydrodynamic,
+        ElementKind::Joint,
+        ElementKind::Actuator,
     ];
 
     pub fn name(self) -> &'static str {
@@ -36,6 +40,8 @@ impl ElementKind {
             ElementKind::ViscoelasticLink => "solid3",
             ElementKind::Muscle => "muscle",
             ElementKind::Hydrodynamic => "hydrodynamic",
+            ElementKind::Joint => "joint",
+            ElementKind::Actuator => "actuator",
             ElementKind::All => "all",
         }
     }
@@ -45,7 +51,9 @@ impl ElementKind {
 /// 0.2 kg bodies 20 mm apart, a 4.5 kg head, 15 g for 100 ms at the base); each
 /// pair joined at its centres (beam, links, muscles) or at secondary nodes 5 mm from
 /// the centres (coupled spring, disc) by elements of `kind`; a hydrodynamic nucleus
-/// (hexahedron 10 mm square, 10 mm high, four corners on each body) between them. Stiffnesses are of the
+/// (hexahedron 10 mm square, 10 mm high, four corners on each body) between them; a
+/// universal joint at the middle of each pair and a passive leg 5 mm off the axis
+/// (joint, actuator). Stiffnesses are of the
 /// order of a cervical segment's; the time step is left to the estimate.
 pub fn element_chain(n: usize, kind: ElementKind) -> Model {
     let mut mb = ModelBuilder::new(&format!("{} chain N = {n}", kind.name()), 0.1, None);
@@ -162,6 +170,38 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 viscosity: 100.0,
                 compression_only: false,
                 reference_volume: 1e-6,
+            });
+        }
+    }
+    for i in 0..n {
+        let z = spacing * i as f64;
+        let id = i as u32 + 1;
+        if all || kind == ElementKind::Joint {
+            let middle = Vec3::new(0.0, 0.0, z + 0.5 * spacing);
+            let (a, b) = (mb.node(i, middle), mb.node(i + 1, middle));
+            mb.elements().joints.push(Joint {
+                id,
+                nodes: [a, b],
+                kind: JointKind::Universal,
+                frame: Matrix3::identity(),
+                translational_stiffness: 1e5,
+                rotational_stiffness: 5.0,
+                translational_damping: 10.0,
+                rotational_damping: 1e-3,
+            });
+        }
+        if all || kind == ElementKind::Actuator {
+            let (a, b) = (
+                mb.node(i, Vec3::new(0.005, 0.0, z + 0.002)),
+                mb.node(i + 1, Vec3::new(0.005, 0.0, z + spacing - 0.002)),
+            );
+            mb.elements().actuators.push(Actuator {
+                id,
+                nodes: [a, b],
+                stiffness: 5e4,
+                damping: 20.0,
+                stroke: None,
+                free_length: spacing - 0.004,
             });
         }
     }
