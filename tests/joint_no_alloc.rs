@@ -75,6 +75,17 @@ fn stepping_joints_and_actuators_allocates_nothing() {
     let _ = s.energies();
     let serial = mine() - before;
     assert_eq!(serial, 0, "serial steps allocated {serial} times");
+    // The tangents, as the re-estimates of the critical step ask for them.
+    let k = s.kinematics(s.time(), 0.0);
+    let mut t = hsm::elements::family::Tangent::zeros(2);
+    let before = mine();
+    for f in s.families() {
+        for i in 0..f.len() {
+            f.tangent_into(i, &k, &mut t);
+        }
+    }
+    let tangents = mine() - before;
+    assert_eq!(tangents, 0, "tangents allocated {tangents} times");
     assert!(s.first_non_finite_body().is_none());
 
     // Parallel element loops, more than one task (256 elements) per family.

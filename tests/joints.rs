@@ -219,12 +219,28 @@ fn tangent_matches_finite_differences_for_every_joint_type() {
             k.vel = vec![Vec3::new(0.3, -0.2, 0.5), Vec3::new(-0.4, 0.7, 0.1)];
             k.omega = vec![Vec3::new(3.0, -2.0, 1.0), Vec3::new(-1.0, 4.0, 2.5)];
             let t = f.tangent(0, &k.view());
-            let n = numerical_tangent(&mut f, 0, &k, 1e-6);
+            // h = 1e-5: the loads are linear in the velocities, so the damping's
+            // difference is rounding alone (it fell tenfold from h = 1e-6), while the
+            // stiffness' truncation stays below 1e-9.
+            let n = numerical_tangent(&mut f, 0, &k, 1e-5);
             for (a, b, what) in [
                 (&t.stiffness, &n.stiffness, "stiffness"),
                 (&t.damping, &n.damping, "damping"),
             ] {
-                let e = (a - b).amax() / b.amax();
+                // Each 3x3 block against its own size (the rotation blocks are 50 times
+                // smaller than the translation blocks), blocks of rounding noise
+                // against the whole.
+                let mut e = 0.0f64;
+                for r in 0..4 {
+                    for c in 0..4 {
+                        let (x, y) = (
+                            a.view((3 * r, 3 * c), (3, 3)),
+                            b.view((3 * r, 3 * c), (3, 3)),
+                        );
+                        let size = y.amax().max(1e-6 * b.amax());
+                        e = e.max((x - y).amax() / size);
+                    }
+                }
                 println!("{kind:?} (large rotation {big}): {what} relative error {e:.1e}");
                 worst = worst.max(e);
             }
