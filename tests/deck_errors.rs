@@ -105,15 +105,6 @@ const CASES: &[Case] = &[
         "unknown header keyword `*SPRINGS`; its cards are skipped",
     ),
     (
-        "e109_reserved_group",
-        "E109",
-        14,
-        1,
-        "",
-        "",
-        "card group *ACTUATOR is not supported yet; its cards are skipped",
-    ),
-    (
         "e110_data_before_header",
         "E110",
         2,
@@ -600,6 +591,24 @@ const CASES: &[Case] = &[
         "surface 1 has no contact card: nothing can touch it",
     ),
     (
+        "e260_joint_nodes_apart",
+        "E260",
+        16,
+        29,
+        "*JOINT",
+        "N2",
+        "joint 1: nodes 11 and 22 are 1.000e-1 apart at t = 0",
+    ),
+    (
+        "e261_joint_kr_not_positive",
+        "E261",
+        17,
+        19,
+        "*JOINT",
+        "KR",
+        "joint 1: KR = 0, its blocked rotations would be free",
+    ),
+    (
         "w301_same_body",
         "W301",
         17,
@@ -743,6 +752,24 @@ const CASES: &[Case] = &[
         "NODE",
         "surface 1: node 2 is already a contact node of it (line 18): its force counts twice",
     ),
+    (
+        "w315_spherical_joint_kr",
+        "W315",
+        17,
+        18,
+        "*JOINT",
+        "KR",
+        "joint 1 is spherical: its rotations are free and KR is ignored",
+    ),
+    (
+        "w316_free_actuator",
+        "W316",
+        17,
+        9,
+        "*ACTUATOR",
+        "K",
+        "actuator 1 has K = 0: it carries no force and only reports its length",
+    ),
 ];
 
 fn check(d: &Diagnostic, c: &Case) {
@@ -778,7 +805,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 66);
+    assert_eq!(seen, 67);
 }
 
 #[test]
@@ -791,7 +818,7 @@ fn every_warning_deck_reads_with_exactly_its_warning() {
         check(&l.warnings[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 14);
+    assert_eq!(seen, 16);
 }
 
 #[test]
@@ -848,7 +875,7 @@ fn several_errors_are_all_reported() {
             ("E208", 9, 49, "MASS"),
             ("E204", 12, 30, "N2"),
             ("E215", 13, 6, "K"),
-            ("E109", 14, 1, ""),
+            ("E108", 14, 1, ""),
         ]
     );
     let text = e.to_string();
@@ -990,10 +1017,6 @@ fn header_rules() {
         e.errors[0].message,
         "unknown header keyword `*FOO BAR`; its cards are skipped"
     );
-    for r in hsm::deck::RESERVED {
-        let d = only_error(&format!("{BASE}*{r}\n         1\n"));
-        assert_eq!(d.id, "E109", "{r}");
-    }
 }
 
 #[test]

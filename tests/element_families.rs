@@ -24,7 +24,9 @@ fn every_family_is_built_and_evaluated() {
             "solid3",
             "muscle",
             "hydrodynamic",
-            "surface"
+            "surface",
+            "joint",
+            "actuator"
         ]
     );
     for f in s.families() {

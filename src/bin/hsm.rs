@@ -106,6 +106,8 @@ fn element_counts(e: &hsm::model::Elements) -> String {
         (e.hydrodynamics.len(), "hydrodynamic elements"),
         (e.surfaces.len(), "surfaces"),
         (e.contacts.len(), "contact pairs"),
+        (e.joints.len(), "joints"),
+        (e.actuators.len(), "actuators"),
     ];
     families
         .iter()

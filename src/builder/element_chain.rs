@@ -16,12 +16,14 @@ pub enum ElementKind {
     Hydrodynamic,
     /// A triangle patch on each body facing the next, touched by a node of it.
     Surface,
+    Joint,
+    Actuator,
     /// Every family at once, one element of each between each pair of bodies.
     All,
 }
 
 impl ElementKind {
-    pub const FAMILIES: [ElementKind; 7] = [
+    pub const FAMILIES: [ElementKind; 9] = [
         ElementKind::Beam,
         ElementKind::CoupledSpring,
         ElementKind::Disc,
@@ -29,6 +31,8 @@ impl ElementKind {
         ElementKind::Muscle,
         ElementKind::Hydrodynamic,
         ElementKind::Surface,
+        ElementKind::Joint,
+        ElementKind::Actuator,
     ];
 
     pub fn name(self) -> &'static str {
@@ -40,6 +44,8 @@ impl ElementKind {
             ElementKind::Muscle => "muscle",
             ElementKind::Hydrodynamic => "hydrodynamic",
             ElementKind::Surface => "surface",
+            ElementKind::Joint => "joint",
+            ElementKind::Actuator => "actuator",
             ElementKind::All => "all",
         }
     }
@@ -49,7 +55,9 @@ impl ElementKind {
 /// 0.2 kg bodies 20 mm apart, a 4.5 kg head, 15 g for 100 ms at the base); each
 /// pair joined at its centres (beam, links, muscles) or at secondary nodes 5 mm from
 /// the centres (coupled spring, disc) by elements of `kind`; a hydrodynamic nucleus
-/// (hexahedron 10 mm square, 10 mm high, four corners on each body) between them. Stiffnesses are of the
+/// (hexahedron 10 mm square, 10 mm high, four corners on each body) between them; a
+/// universal joint at the middle of each pair and a passive leg 5 mm off the axis
+/// (joint, actuator). Stiffnesses are of the
 /// order of a cervical segment's; the time step is left to the estimate.
 pub fn element_chain(n: usize, kind: ElementKind) -> Model {
     let mut mb = ModelBuilder::new(&format!("{} chain N = {n}", kind.name()), 0.1, None);
@@ -183,6 +191,38 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
             let node = mb.node(i + 1, Vec3::new(0.001, 0.0, h - 1e-4));
             let c = mb.contact(s, node);
             mb.elements().contacts[c].id = id;
+        }
+    }
+    for i in 0..n {
+        let z = spacing * i as f64;
+        let id = i as u32 + 1;
+        if all || kind == ElementKind::Joint {
+            let middle = Vec3::new(0.0, 0.0, z + 0.5 * spacing);
+            let (a, b) = (mb.node(i, middle), mb.node(i + 1, middle));
+            mb.elements().joints.push(Joint {
+                id,
+                nodes: [a, b],
+                kind: JointKind::Universal,
+                frame: Matrix3::identity(),
+                translational_stiffness: 1e5,
+                rotational_stiffness: 5.0,
+                translational_damping: 10.0,
+                rotational_damping: 1e-3,
+            });
+        }
+        if all || kind == ElementKind::Actuator {
+            let (a, b) = (
+                mb.node(i, Vec3::new(0.005, 0.0, z + 0.002)),
+                mb.node(i + 1, Vec3::new(0.005, 0.0, z + spacing - 0.002)),
+            );
+            mb.elements().actuators.push(Actuator {
+                id,
+                nodes: [a, b],
+                stiffness: 5e4,
+                damping: 20.0,
+                stroke: None,
+                free_length: spacing - 0.004,
+            });
         }
     }
     mb.base_half_sine(201);

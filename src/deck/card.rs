@@ -73,6 +73,8 @@ pub const KEYWORDS: &[&str] = &[
     "MUSCLE",
     "HYDRODYNAMIC",
     "SURFACE",
+    "JOINT",
+    "ACTUATOR",
     "PRESCRIBED MOTION",
     "INITIAL VELOCITY",
     "LOAD",
@@ -98,6 +100,8 @@ pub const GROUP_NAMES: &[&str] = &[
     "*MUSCLE",
     "*HYDRODYNAMIC",
     "*SURFACE",
+    "*JOINT",
+    "*ACTUATOR",
     "*PRESCRIBED MOTION",
     "*INITIAL VELOCITY",
     "*LOAD",
@@ -114,9 +118,6 @@ pub fn group_name(keyword: &str) -> &'static str {
         .map(|i| GROUP_NAMES[i])
         .unwrap_or("")
 }
-
-/// Groups reserved for later versions: an error "not supported yet" (E109).
-pub const RESERVED: &[&str] = &["JOINT", "ACTUATOR"];
 
 fn is_plain(c: char) -> bool {
     c == ' ' || c.is_ascii_graphic()
@@ -285,14 +286,6 @@ pub fn sections(bytes: &[u8], sink: &mut Sink) -> Vec<Section> {
                     header: card,
                     cards: Vec::new(),
                 });
-            } else if RESERVED.contains(&keyword.as_str()) {
-                skipping = true;
-                sink.error(
-                    "E109",
-                    &card.loc(first + 1, width, "", ""),
-                    format!("card group *{keyword} is not supported yet; its cards are skipped"),
-                    format!("one of *{}", KEYWORDS.join(", *")),
-                );
             } else {
                 skipping = true;
                 sink.error(

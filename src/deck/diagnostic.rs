@@ -81,11 +81,6 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "use one of the keywords listed in docs/deck-format.md",
     ),
     (
-        "E109",
-        "card group not supported yet",
-        "remove the group: it is reserved for a later version",
-    ),
-    (
         "E110",
         "data card before any header card",
         "put a header card such as *CONTROL before the data, or make the card a comment with '$'",
@@ -336,6 +331,16 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "add one card CID NODE per node that may touch the patch, or remove the surface",
     ),
     (
+        "E260",
+        "joint whose two nodes are not at one place at t = 0",
+        "put node 2 where node 1 is (within 1e-6 of their distance from the origin): a joint is assembled at t = 0",
+    ),
+    (
+        "E261",
+        "joint with a rotational penalty KR that is not positive",
+        "give KR > 0 (moment per radian) for a revolute, cylindrical, universal or welded joint",
+    ),
+    (
         "E270",
         "unknown solution mode on *CONTROL card 3",
         "write EXPLICIT (or leave MODE blank) for the explicit time integration, IMPLICIT for Newmark's implicit integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
@@ -414,6 +419,16 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "W314",
         "contact node listed twice on one surface",
         "list each node once per surface: its force counts twice",
+    ),
+    (
+        "W315",
+        "rotational penalty of a spherical joint is ignored",
+        "leave KR and CR blank for a spherical joint",
+    ),
+    (
+        "W316",
+        "actuator with zero stiffness carries no force",
+        "K > 0 for a leg that drives or holds; K = 0 is a free (unactuated) leg",
     ),
 ];
 

@@ -13,7 +13,7 @@ mod diagnostic;
 mod groups;
 pub mod number;
 
-pub use card::{KEYWORDS, RESERVED};
+pub use card::KEYWORDS;
 pub use diagnostic::{CODES, DeckErrors, Diagnostic, Severity, remedy};
 
 use crate::model::Model;

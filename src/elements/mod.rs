@@ -3,6 +3,7 @@
 //! have their own tuned loop in the solver; every other family goes through
 //! `family::ElementFamily`.
 
+pub mod actuator;
 pub mod beam;
 pub mod bulk_law;
 pub mod contact_law;
@@ -13,6 +14,8 @@ pub mod disc_law;
 pub mod family;
 pub mod hexahedron_volume;
 pub mod hydrodynamic;
+pub mod joint;
+pub mod joint_terms;
 pub mod muscle;
 pub mod muscle_element;
 pub mod relative_motion;
@@ -42,6 +45,8 @@ pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<d
         Box::new(muscle_element::MuscleFamily::new(model, point_of)),
         Box::new(hydrodynamic::HydrodynamicFamily::new(model, point_of)),
         Box::new(surface::SurfaceFamily::new(model, point_of)),
+        Box::new(joint::JointFamily::new(model, point_of)),
+        Box::new(actuator::ActuatorFamily::new(model, point_of)),
     ];
     families.into_iter().filter(|f| !f.is_empty()).collect()
 }

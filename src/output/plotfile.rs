@@ -41,6 +41,8 @@ pub const FAMILIES: &[(&str, &str)] = &[
     ("muscle", "MU"),
     ("hydrodynamic", "HY"),
     ("surface", "SF"),
+    ("joint", "JT"),
+    ("actuator", "AC"),
 ];
 
 /// Header view of one body: user id and centre of gravity at t = 0
@@ -89,7 +91,8 @@ pub struct PlotChannel {
 /// An element family in the header (version 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotFamily {
-    /// "beam", "spring6", "disc", "solid3", "muscle", "hydrodynamic" or "surface".
+    /// "beam", "spring6", "disc", "solid3", "muscle", "hydrodynamic", "surface", "joint"
+    /// or "actuator".
     pub name: String,
     /// "BM", "CS", "DS", "VL" or "MU".
     pub prefix: String,
@@ -299,6 +302,8 @@ fn model_elements(model: &Model) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
             .iter()
             .map(|c| (c.id, vec![c.node, e.surfaces[c.surface].patch[0]]))
             .collect(),
+        listed(&e.joints, |x| (x.id, &x.nodes)),
+        listed(&e.actuators, |x| (x.id, &x.nodes)),
     ]
 }
 

@@ -1,6 +1,7 @@
 //! Card groups: the card layouts of every group and their field-level checks.
 //! Produces raw records (user ids, values, locations); `check` resolves them.
 
+mod actuator;
 mod beam;
 mod control;
 mod curve;
@@ -9,6 +10,7 @@ mod ends;
 mod fields;
 mod frame;
 mod hydrodynamic;
+mod joint;
 mod layouts;
 mod motion;
 mod muscle;
@@ -19,11 +21,13 @@ mod spring;
 mod spring6;
 mod surface;
 
+pub use actuator::RawActuator;
 pub use beam::{RawBeam, RawOrientation};
 pub use disc::{RawDisc, RawResponse};
 pub use ends::RawEnds;
 pub use frame::{RawFrame, parallel};
 pub use hydrodynamic::{RawFluidShape, RawHydrodynamic};
+pub use joint::RawJoint;
 pub use muscle::RawMuscle;
 pub use solid3::RawSolid3;
 pub use spring6::RawSpring6;
@@ -183,6 +187,8 @@ pub struct Raw {
     pub muscles: Vec<RawMuscle>,
     pub hydrodynamics: Vec<RawHydrodynamic>,
     pub surfaces: Vec<RawSurface>,
+    pub joints: Vec<RawJoint>,
+    pub actuators: Vec<RawActuator>,
     /// First header card of the deck (where deck-level messages point).
     pub first_card: Option<Loc>,
 }
@@ -231,6 +237,8 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             "MUSCLE" => muscle::muscle(s, &mut raw, sink),
             "HYDRODYNAMIC" => hydrodynamic::hydrodynamic(s, &mut raw, sink),
             "SURFACE" => surface::surface(s, &mut raw, sink),
+            "JOINT" => joint::joint(s, &mut raw, sink),
+            "ACTUATOR" => actuator::actuator(s, &mut raw, sink),
             _ => {}
         }
     }
