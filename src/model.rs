@@ -95,6 +95,9 @@ pub enum Analysis {
     Modal(ModalRequest),
     /// Implicit Newmark integration from t = 0 to the end time with the deck's DT.
     Implicit(ImplicitRequest),
+    /// Explicit embedded Runge-Kutta integration (Dormand-Prince 5(4)) with the step
+    /// chosen to a relative tolerance.
+    RungeKutta(RungeKuttaRequest),
     /// Nonlinear static solution along the load path: load step i of n at pseudo-time
     /// t_i = i TEND / n, with the loads' time functions at t_i and gravity times i / n.
     Static(StaticRequest),
@@ -126,6 +129,31 @@ impl Default for ImplicitRequest {
             gamma: 0.5,
             tolerance: 1e-8,
             max_iterations: 20,
+        }
+    }
+}
+
+/// Tolerances and step limits of an error-controlled Runge-Kutta integration.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RungeKuttaRequest {
+    /// Relative tolerance of the local error of each step. Default 1e-4.
+    pub rtol: f64,
+    /// Absolute floor of the error weights as a multiple of each quantity's scale
+    /// (model size, 1 rad, and the velocities from them); `None`: equal to `rtol`.
+    pub atol: Option<f64>,
+    /// Smallest step before the run stops; `None`: 1e-10 of the end time.
+    pub dt_min: Option<f64>,
+    /// Largest step; `None`: the output interval (DTOUT).
+    pub dt_max: Option<f64>,
+}
+
+impl Default for RungeKuttaRequest {
+    fn default() -> Self {
+        RungeKuttaRequest {
+            rtol: 1e-4,
+            atol: None,
+            dt_min: None,
+            dt_max: None,
         }
     }
 }

@@ -699,6 +699,15 @@ const CASES: &[Case] = &[
         "MODE IMPLICIT needs the time step DT",
     ),
     (
+        "e272_rk_dtmin_above_dtmax",
+        "E272",
+        7,
+        35,
+        "*CONTROL",
+        "DTMIN",
+        "DTMIN = 0.001 is not below DTMAX = 0.0001",
+    ),
+    (
         "w310_disc_without_dof",
         "W310",
         12,
@@ -778,7 +787,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 66);
+    assert_eq!(seen, 67);
 }
 
 #[test]

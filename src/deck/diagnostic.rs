@@ -346,6 +346,11 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "give DT on *CONTROL card 1: the implicit step is chosen for accuracy, not from the explicit critical step",
     ),
     (
+        "E272",
+        "MODE RK with DTMIN not below DTMAX",
+        "give a smallest step DTMIN below the largest step DTMAX on *CONTROL card 3, or leave either blank for its default",
+    ),
+    (
         "W301",
         "spring between two nodes of the same body",
         "connect nodes of two different bodies: this spring never deforms",

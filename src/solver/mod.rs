@@ -2,6 +2,7 @@
 
 pub mod central_difference;
 pub mod dof;
+pub mod dormand_prince;
 pub mod ftz;
 pub mod kernels;
 pub mod linearised;
@@ -10,6 +11,7 @@ pub mod newmark;
 pub mod points;
 pub mod rotation;
 pub mod run;
+pub mod runge_kutta;
 pub mod statics;
 pub mod timestep;
 

@@ -209,6 +209,19 @@ pub fn run(
                 },
             });
         }
+        Analysis::RungeKutta(request) => {
+            let (stats, state) =
+                super::runge_kutta::run_runge_kutta(model, &request, sink, progress)?;
+            return Ok(RunReport {
+                summary,
+                state,
+                step_control: StepControl {
+                    changes: stats.accepted as u32,
+                    smallest: stats.smallest,
+                    largest: stats.largest,
+                },
+            });
+        }
         Analysis::Explicit { equilibrium } => equilibrium,
         // The modal analysis is not a time integration (`solver::modal`).
         Analysis::Modal(_) => None,

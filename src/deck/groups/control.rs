@@ -5,7 +5,9 @@ use super::super::diagnostic::Sink;
 use super::fields::*;
 use super::layouts::*;
 use super::*;
-use crate::model::{Analysis, ImplicitRequest, ModalRequest, StaticRequest, Units, Vec3};
+use crate::model::{
+    Analysis, ImplicitRequest, ModalRequest, RungeKuttaRequest, StaticRequest, Units, Vec3,
+};
 
 pub(super) fn title(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     const G: &str = "*TITLE";
@@ -316,6 +318,7 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
             );
             Some(Analysis::Implicit(r))
         }
+        "RK" | "RK45" => Some(Analysis::RungeKutta(runge_kutta_request(card, sink))),
         "STATIC" => {
             let f = split(card, G, CONTROL3_STATIC, false, sink);
             Some(Analysis::Static(static_request(&f, 10, sink)))
@@ -327,9 +330,58 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
                 "E270",
                 &f[0].value_loc(),
                 format!("solution mode `{other}` is not known"),
-                "EXPLICIT (time integration, the default), STATIC (static solution by load steps) or MODAL (natural frequencies and modes)",
+                "EXPLICIT (time integration, the default), IMPLICIT (Newmark), RK or RK45 (error-controlled Runge-Kutta), STATIC (static solution by load steps) or MODAL (natural frequencies and modes)",
             );
             None
         }
     }
+}
+
+/// RTOL, ATOL, DTMIN and DTMAX of MODE RK (E272 when DTMIN is not below DTMAX).
+fn runge_kutta_request(card: &Card, sink: &mut Sink) -> RungeKuttaRequest {
+    const G: &str = "*CONTROL";
+    let f = split(card, G, CONTROL3_RK, false, sink);
+    let mut r = RungeKuttaRequest::default();
+    if let Some(Some(t)) = blank_real(&f[1], sink) {
+        if t > 0.0 && t < 1.0 {
+            r.rtol = t;
+        } else {
+            range(
+                &f[1],
+                format!("RTOL = {t} is not in (0, 1)"),
+                "a relative tolerance of the local error, 0 < RTOL < 1 (default 1E-4)",
+                sink,
+            );
+        }
+    }
+    if let Some(Some(a)) = blank_real(&f[2], sink) {
+        r.atol = positive(
+            &f[2],
+            Some(a),
+            "an absolute floor > 0 (a multiple of each quantity's scale), or blank for RTOL",
+            sink,
+        );
+    }
+    for (k, slot) in [(3, &mut r.dt_min), (4, &mut r.dt_max)] {
+        if let Some(Some(v)) = blank_real(&f[k], sink) {
+            *slot = positive(
+                &f[k],
+                Some(v),
+                "a time step > 0, or blank for the default",
+                sink,
+            );
+        }
+    }
+    if let (Some(lo), Some(hi)) = (r.dt_min, r.dt_max)
+        && lo >= hi
+    {
+        sink.error(
+            "E272",
+            &f[3].value_loc(),
+            format!("DTMIN = {lo} is not below DTMAX = {hi}"),
+            "a smallest step DTMIN below the largest step DTMAX (or leave either blank)",
+        );
+        r.dt_min = None;
+    }
+    r
 }

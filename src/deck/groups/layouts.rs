@@ -33,6 +33,13 @@ pub const CONTROL3_IMPLICIT: &[Spec] = &[
     real("TOL"),
     int("MAXIT"),
 ];
+pub const CONTROL3_RK: &[Spec] = &[
+    text("MODE", 10),
+    real("RTOL"),
+    real("ATOL"),
+    real("DTMIN"),
+    real("DTMAX"),
+];
 pub const CONTROL3_STATIC: &[Spec] = &[text("MODE", 10), int("NSTEPS"), real("TOL"), int("MAXIT")];
 pub const CONTROL3_EXPLICIT: &[Spec] = &[
     text("MODE", 10),

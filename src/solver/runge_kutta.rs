@@ -1,0 +1,493 @@
+//! Error-controlled explicit integration of the bodies' motion by the Dormand-Prince
+//! 5(4) pair (`dormand_prince`), as an alternative to central difference where its
+//! critical step is needlessly small (docs/theory.md, section 22).
+//!
+//! The state of body b is y_b = (u, phi, v, omega): displacement from t = 0, the
+//! rotation since the start of the step on a local chart R = exp(phi) R_n (so the
+//! rotation stays exactly orthonormal with no renormalisation), velocity and angular
+//! velocity, all in global axes, with
+//!   u' = v,  phi' = J_l(phi)^-1 omega,  m v' = F,  J omega' = M - omega x J omega,
+//! J = R J_0 R^T. Each accepted step moves R_n to exp(phi) R_n and phi back to zero.
+//! Three more components integrate the powers of the external loads, the reactions and
+//! the dampers for the energy balance. Prescribed degrees of freedom follow their
+//! functions at each stage time (an acceleration-prescribed one is integrated like a
+//! free one); fixed ones stay at rest. Steps land on the output instants (no dense
+//! output). Element families advance their internal state from the last commit by the
+//! stage's offset from the step start and commit once per accepted step.
+
+use super::CentralDifference;
+use super::dof::{DofMode, dof_modes};
+use super::dormand_prince::{DormandPrince, step_factor};
+use super::run::RunError;
+use super::statics::model_length;
+use crate::model::{Mat3, Model, MotionKind, RungeKuttaRequest, TimeFunction, Vec3};
+use crate::output::ResultSink;
+use crate::state::{Due, State, Termination};
+use nalgebra::UnitQuaternion;
+
+/// Components of y per body.
+const PER_BODY: usize = 12;
+/// Trailing components of y: external, reaction and damping work.
+const WORK: usize = 3;
+
+/// What the integration did.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct RkStats {
+    pub accepted: u64,
+    pub rejected: u64,
+    /// Force evaluations (six per attempt, one at the start).
+    pub evaluations: u64,
+    pub smallest: f64,
+    pub largest: f64,
+}
+
+/// Left Jacobian inverse of the rotation group: phi' = J_l(phi)^-1 omega for
+/// R = exp(phi) R_n turning at the spatial angular velocity omega.
+fn left_jacobian_inverse(phi: &Vec3) -> Mat3 {
+    let a = phi.norm();
+    let k = phi.cross_matrix();
+    let c = if a < 1e-4 {
+        1.0 / 12.0 + a * a / 720.0
+    } else {
+        1.0 / (a * a) - (1.0 + a.cos()) / (2.0 * a * a.sin())
+    };
+    Mat3::identity() - 0.5 * k + c * k * k
+}
+
+/// The bodies' equations of motion on a force-evaluating `CentralDifference`, with
+/// every buffer allocated once.
+struct Bodies<'a> {
+    model: &'a Model,
+    modes: Vec<[DofMode; 6]>,
+    mass: Vec<f64>,
+    inertia: Vec<Mat3>,
+    /// Rotation from t = 0 at the start of the step (the chart's base).
+    base: Vec<UnitQuaternion<f64>>,
+    /// Start time of the step (prescribed rotation angles are taken from it).
+    t_step: f64,
+    u: Vec<Vec3>,
+    r: Vec<UnitQuaternion<f64>>,
+    v: Vec<Vec3>,
+    w: Vec<Vec3>,
+    /// Accelerations of the last evaluation.
+    a: Vec<Vec3>,
+    alpha: Vec<Vec3>,
+    /// Steps of the numerical derivatives of prescribed functions.
+    delta1: f64,
+    delta2: f64,
+}
+
+impl Bodies<'_> {
+    fn f(&self, function: &TimeFunction, t: f64) -> f64 {
+        function.eval(&self.model.curves, t)
+    }
+
+    /// First derivative of a prescribed function (central, forward near t = 0).
+    fn rate(&self, function: &TimeFunction, t: f64) -> f64 {
+        let d = self.delta1;
+        if t < d {
+            (self.f(function, t + d) - self.f(function, t)) / d
+        } else {
+            (self.f(function, t + d) - self.f(function, t - d)) / (2.0 * d)
+        }
+    }
+
+    fn second_rate(&self, function: &TimeFunction, t: f64) -> f64 {
+        let d = self.delta2;
+        let t = t.max(d);
+        (self.f(function, t + d) - 2.0 * self.f(function, t) + self.f(function, t - d)) / (d * d)
+    }
+
+    /// Puts the prescribed and fixed components of y at time t; returns nothing else.
+    fn constrain(&self, t: f64, y: &mut [f64]) {
+        for (b, modes) in self.modes.iter().enumerate() {
+            let s = &mut y[PER_BODY * b..PER_BODY * (b + 1)];
+            for (d, mode) in modes.iter().enumerate() {
+                // Position-like component (u or phi) and velocity-like one (v or omega).
+                let (p, q) = (d, 6 + d);
+                match *mode {
+                    DofMode::Free => {}
+                    DofMode::Fixed => {
+                        s[p] = 0.0;
+                        s[q] = 0.0;
+                    }
+                    DofMode::Prescribed { kind, function } => match kind {
+                        MotionKind::Acceleration => {}
+                        MotionKind::Velocity => s[q] = self.f(&function, t),
+                        MotionKind::Displacement => {
+                            s[p] = if d < 3 {
+                                self.f(&function, t)
+                            } else {
+                                self.f(&function, t) - self.f(&function, self.t_step)
+                            };
+                            s[q] = self.rate(&function, t);
+                        }
+                    },
+                }
+            }
+        }
+    }
+
+    /// Which components the error norm weighs, and their absolute floors (negative:
+    /// not weighed): free components, and the displacement of a velocity-prescribed
+    /// degree of freedom, which is integrated.
+    fn floors(&self, atol: f64, scale: [f64; 4]) -> Vec<f64> {
+        let mut out = vec![-1.0; PER_BODY * self.modes.len() + WORK];
+        for (b, modes) in self.modes.iter().enumerate() {
+            for (d, mode) in modes.iter().enumerate() {
+                let (position, velocity) = match mode {
+                    DofMode::Free
+                    | DofMode::Prescribed {
+                        kind: MotionKind::Acceleration,
+                        ..
+                    } => (true, true),
+                    DofMode::Prescribed {
+                        kind: MotionKind::Velocity,
+                        ..
+                    } => (true, false),
+                    _ => (false, false),
+                };
+                let rot = usize::from(d >= 3);
+                if position {
+                    out[PER_BODY * b + d] = atol * scale[rot];
+                }
+                if velocity {
+                    out[PER_BODY * b + 6 + d] = atol * scale[2 + rot];
+                }
+            }
+        }
+        out
+    }
+
+    /// y' at time t (`dt` after the last commit of the families' states).
+    fn derivative(
+        &mut self,
+        cd: &mut CentralDifference,
+        t: f64,
+        dt: f64,
+        y: &mut [f64],
+        k: &mut [f64],
+    ) {
+        self.constrain(t, y);
+        let nb = self.modes.len();
+        for b in 0..nb {
+            let s = &y[PER_BODY * b..PER_BODY * (b + 1)];
+            self.u[b] = Vec3::new(s[0], s[1], s[2]);
+            let phi = Vec3::new(s[3], s[4], s[5]);
+            self.r[b] = UnitQuaternion::from_scaled_axis(phi) * self.base[b];
+            self.v[b] = Vec3::new(s[6], s[7], s[8]);
+            self.w[b] = Vec3::new(s[9], s[10], s[11]);
+        }
+        cd.impose_motion(t, dt, &self.u, &self.r, &self.v, &self.w);
+        let g = self.model.solution.gravity;
+        let (mut external, mut reaction) = (0.0, 0.0);
+        for b in 0..nb {
+            let modes = self.modes[b];
+            // Translations: F / m where free, the prescribed function's acceleration otherwise.
+            let mut a = Vec3::zeros();
+            let mut known = [0.0f64; 6];
+            for d in 0..6 {
+                known[d] = match modes[d] {
+                    DofMode::Free | DofMode::Fixed => 0.0,
+                    DofMode::Prescribed { kind, function } => match kind {
+                        MotionKind::Acceleration => self.f(&function, t),
+                        MotionKind::Velocity => self.rate(&function, t),
+                        MotionKind::Displacement => self.second_rate(&function, t),
+                    },
+                };
+            }
+            for d in 0..3 {
+                a[d] = if modes[d].is_free() {
+                    if self.mass[b] > 0.0 {
+                        cd.force[b][d] / self.mass[b]
+                    } else {
+                        0.0
+                    }
+                } else {
+                    known[d]
+                };
+            }
+            // Rotations: J alpha = M - w x J w on the free components, the constrained
+            // ones known (they enter the free rows through the products of inertia).
+            let j = {
+                let m = self.r[b].to_rotation_matrix().into_inner();
+                m * self.inertia[b] * m.transpose()
+            };
+            let w = self.w[b];
+            let rhs = cd.moment[b] - w.cross(&(j * w));
+            let mut alpha = Vec3::new(known[3], known[4], known[5]);
+            let free: [bool; 3] = std::array::from_fn(|d| modes[3 + d].is_free());
+            if free.iter().any(|&f| f) {
+                let mut jf = Mat3::identity();
+                let mut r = rhs - j * alpha;
+                for d in 0..3 {
+                    for e in 0..3 {
+                        jf[(d, e)] = if free[d] && free[e] {
+                            j[(d, e)]
+                        } else if d == e {
+                            1.0
+                        } else {
+                            0.0
+                        };
+                    }
+                    if !free[d] {
+                        r[d] = 0.0;
+                    }
+                }
+                let solved = jf.lu().solve(&r).unwrap_or_default();
+                for d in 0..3 {
+                    if free[d] {
+                        alpha[d] = solved[d];
+                    }
+                }
+            }
+            self.a[b] = a;
+            self.alpha[b] = alpha;
+            let phi = Vec3::new(
+                y[PER_BODY * b + 3],
+                y[PER_BODY * b + 4],
+                y[PER_BODY * b + 5],
+            );
+            let dphi = left_jacobian_inverse(&phi) * w;
+            let out = &mut k[PER_BODY * b..PER_BODY * (b + 1)];
+            for d in 0..3 {
+                out[d] = self.v[b][d];
+                out[3 + d] = dphi[d];
+                out[6 + d] = a[d];
+                out[9 + d] = alpha[d];
+            }
+            // Powers of gravity and of the reactions on the constrained components.
+            external += self.mass[b] * g.dot(&self.v[b]);
+            let need = [
+                self.mass[b] * a - cd.force[b],
+                j * alpha + w.cross(&(j * w)) - cd.moment[b],
+            ];
+            for d in 0..6 {
+                if !modes[d].is_free() {
+                    reaction += if d < 3 {
+                        need[0][d] * self.v[b][d]
+                    } else {
+                        need[1][d - 3] * w[d - 3]
+                    };
+                }
+            }
+        }
+        external += load_power(cd, self.model, t);
+        let n = PER_BODY * nb;
+        k[n] = external;
+        k[n + 1] = reaction;
+        k[n + 2] = cd.damping_power();
+    }
+}
+
+/// Power of the applied loads at their points at time t.
+fn load_power(cd: &CentralDifference, model: &Model, t: f64) -> f64 {
+    model
+        .loads
+        .iter()
+        .map(|l| {
+            let p = cd.points.index(l.node);
+            let value = l.function.eval(&model.curves, t);
+            let b = cd.points.body[p] as usize;
+            if l.dof < 3 {
+                value * cd.points.vel[p][l.dof]
+            } else {
+                value * cd.omega[b][l.dof - 3]
+            }
+        })
+        .sum()
+}
+
+/// One output schedule: due at each multiple of its interval.
+struct Instants {
+    interval: f64,
+    next: u64,
+}
+
+impl Instants {
+    fn time(&self) -> f64 {
+        if self.interval > 0.0 && self.interval.is_finite() {
+            self.next as f64 * self.interval
+        } else {
+            f64::INFINITY
+        }
+    }
+
+    /// Due at t (and moved past it)?
+    fn due(&mut self, t: f64, tiny: f64) -> bool {
+        let mut due = false;
+        while self.time() <= t + tiny {
+            self.next += 1;
+            due = true;
+        }
+        due
+    }
+}
+
+/// The absolute scales of the error weights: displacement L (the model's size),
+/// rotation 1 rad, velocity max(L / TEND, |v_0|), angular velocity max(1 / TEND, |w_0|).
+pub fn error_scales(model: &Model) -> [f64; 4] {
+    let length = model_length(model);
+    let end = model.solution.end_time;
+    let v0 = model
+        .bodies
+        .iter()
+        .map(|b| b.velocity.norm())
+        .fold(0.0, f64::max);
+    let w0 = model
+        .bodies
+        .iter()
+        .map(|b| b.angular_velocity.norm())
+        .fold(0.0, f64::max);
+    [length, 1.0, (length / end).max(v0), (1.0 / end).max(w0)]
+}
+
+/// Runs the Runge-Kutta integration of `model` from 0 to its end time, writing states to
+/// `sink` at the deck's output, print and plot instants.
+pub fn run_runge_kutta(
+    model: &Model,
+    request: &RungeKuttaRequest,
+    sink: &mut dyn ResultSink,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<(RkStats, State), RunError> {
+    let summary = super::summary(model);
+    let sol = &model.solution;
+    let end = sol.end_time;
+    let nb = model.bodies.len();
+    let mut cd = CentralDifference::new(model, summary.time_step.used);
+    let mut state = cd.new_state();
+    let mut sys = Bodies {
+        model,
+        modes: dof_modes(model),
+        mass: model.bodies.iter().map(|b| b.mass).collect(),
+        inertia: model.bodies.iter().map(|b| b.inertia).collect(),
+        base: vec![UnitQuaternion::identity(); nb],
+        t_step: 0.0,
+        u: vec![Vec3::zeros(); nb],
+        r: vec![UnitQuaternion::identity(); nb],
+        v: cd.v.clone(),
+        w: cd.omega.clone(),
+        a: vec![Vec3::zeros(); nb],
+        alpha: vec![Vec3::zeros(); nb],
+        delta1: 1e-7 * end,
+        delta2: 1e-4 * end,
+    };
+    let n = PER_BODY * nb + WORK;
+    let mut y = vec![0.0; n];
+    for b in 0..nb {
+        for d in 0..3 {
+            y[PER_BODY * b + 6 + d] = cd.v[b][d];
+            y[PER_BODY * b + 9 + d] = cd.omega[b][d];
+        }
+    }
+    let rtol = request.rtol;
+    let floors = sys.floors(request.atol.unwrap_or(rtol), error_scales(model));
+    let dt_max = request.dt_max.unwrap_or(sol.output_interval).min(end);
+    let dt_min = request.dt_min.unwrap_or(1e-10 * end);
+    let mut dp = DormandPrince::new(n);
+    sys.derivative(&mut cd, 0.0, 0.0, &mut y, &mut dp.k[0]);
+    let mut stats = RkStats {
+        evaluations: 1,
+        smallest: f64::INFINITY,
+        largest: 0.0,
+        ..RkStats::default()
+    };
+    sink.begin(model, &summary)?;
+    let mut work = [0.0; 3];
+    let report = |cd: &mut CentralDifference,
+                  sys: &Bodies,
+                  state: &mut State,
+                  step: u64,
+                  t: f64,
+                  y: &[f64],
+                  work: &mut [f64; 3]| {
+        work.copy_from_slice(&y[n - WORK..]);
+        cd.set_reported(step, t, &sys.a, &sys.alpha, *work);
+        cd.fill_state(state);
+    };
+    report(&mut cd, &sys, &mut state, 0, 0.0, &y, &mut work);
+    let all = Due {
+        csv: true,
+        print: true,
+        plot: true,
+    };
+    sink.record(&state, all)?;
+    let mut schedules = [sol.output_interval, sol.print_interval, sol.plot_interval]
+        .map(|interval| Instants { interval, next: 1 });
+    let mut t = 0.0;
+    let mut h = dt_max;
+    let mut rejected_last = false;
+    let mut previous_err = 1e-4;
+    while t < end * (1.0 - 1e-12) {
+        let target = schedules.iter().map(Instants::time).fold(end, f64::min);
+        // Land on the next instant; stretch up to 10 % rather than leave a sliver.
+        let (step, landing) = if target - t <= 1.1 * h {
+            (target - t, true)
+        } else {
+            (h, false)
+        };
+        sys.t_step = t;
+        let err = dp.attempt(t, step, &y, rtol, &floors, |ts, dt, ys, k| {
+            sys.derivative(&mut cd, ts, dt, ys, k)
+        });
+        stats.evaluations += 6;
+        let factor = step_factor(err, previous_err, rejected_last);
+        if !(err <= 1.0) {
+            stats.rejected += 1;
+            rejected_last = true;
+            h = step * factor;
+            if h < dt_min || !err.is_finite() {
+                let message = format!(
+                    "Runge-Kutta step at t = {t:.6e} fell to {h:.3e}, below DTMIN = {dt_min:.3e} (error norm {err:.3e} at RTOL {rtol:.1e}): the motion is too fast or stiff for the tolerance; raise RTOL, lower DTMIN, or use MODE EXPLICIT"
+                );
+                report(&mut cd, &sys, &mut state, stats.accepted, t, &y, &mut work);
+                sink.finish(&state, &Termination::Failed(message.clone()))?;
+                return Err(RunError::Unstable(message));
+            }
+            continue;
+        }
+        // Accepted: the families' states of the last stage, the chart moved to R_{n+1}.
+        cd.commit_families();
+        y.copy_from_slice(&dp.y_new);
+        dp.accept();
+        for b in 0..nb {
+            let s = PER_BODY * b;
+            sys.base[b] = sys.r[b];
+            for d in 0..3 {
+                y[s + 3 + d] = 0.0;
+                dp.k[0][s + 3 + d] = y[s + 9 + d];
+            }
+        }
+        t = if landing { target } else { t + step };
+        stats.accepted += 1;
+        stats.smallest = stats.smallest.min(step);
+        stats.largest = stats.largest.max(step);
+        // A landing step was cut to the instant: do not let it shrink the next one.
+        let proposed = (step * factor).min(dt_max);
+        h = if landing {
+            proposed.max(h.min(dt_max))
+        } else {
+            proposed
+        };
+        rejected_last = false;
+        previous_err = err;
+        let tiny = 1e-9 * step;
+        let last = t >= end * (1.0 - 1e-12);
+        let mut due = Due {
+            csv: schedules[0].due(t, tiny),
+            print: schedules[1].due(t, tiny),
+            plot: schedules[2].due(t, tiny),
+        };
+        if last {
+            due = all;
+        }
+        if due.csv || due.print || due.plot {
+            report(&mut cd, &sys, &mut state, stats.accepted, t, &y, &mut work);
+            sink.record(&state, due)?;
+        }
+        progress((1000.0 * t / end) as u64, 1000);
+    }
+    report(&mut cd, &sys, &mut state, stats.accepted, t, &y, &mut work);
+    sink.finish(&state, &Termination::Normal)?;
+    Ok((stats, state))
+}
