@@ -338,7 +338,7 @@ pub const CODES: &[(&str, &str, &str)] = &[
     (
         "E270",
         "unknown solution mode on *CONTROL card 3",
-        "write EXPLICIT (or leave MODE blank) for the explicit time integration, IMPLICIT for Newmark's implicit integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
+        "write EXPLICIT (or leave MODE blank) for the explicit time integration, IMPLICIT for Newmark's implicit integration, RK (or RK45) for the error-controlled Runge-Kutta integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
     ),
     (
         "E271",
