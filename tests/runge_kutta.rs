@@ -13,6 +13,7 @@
 //! - a first step far too large is rejected and retried; DTMIN stops the run with the
 //!   results kept;
 //! - the solution card reads, and a bad card is located (E272, E113).
+//!
 //! No rayon: each stage's force evaluation is the explicit solver's (parallel above NPAR).
 
 use hsm::builder::ModelBuilder;
@@ -301,7 +302,10 @@ fn too_large_a_step_is_rejected_and_retried() {
     };
     let mut keep = Keep::default();
     let failed = run_runge_kutta(&model, &strict, &mut keep, &mut |_, _| {});
-    let message = failed.err().expect("DTMIN stops the run").to_string();
+    let Err(failure) = failed else {
+        panic!("DTMIN stops the run")
+    };
+    let message = failure.to_string();
     println!("{message}");
     assert!(message.contains("below DTMIN"), "{message}");
     assert!(matches!(keep.ended, Some(Termination::Failed(_))));

@@ -432,7 +432,8 @@ pub fn run_runge_kutta(
         });
         stats.evaluations += 6;
         let factor = step_factor(err, previous_err, rejected_last);
-        if !(err <= 1.0) {
+        // A NaN error (a non-finite state) is a rejection too.
+        if err.is_nan() || err > 1.0 {
             stats.rejected += 1;
             rejected_last = true;
             h = step * factor;
