@@ -343,12 +343,17 @@ pub const CODES: &[(&str, &str, &str)] = &[
     (
         "E270",
         "unknown solution mode on *CONTROL card 3",
-        "write EXPLICIT (or leave MODE blank) for the explicit time integration, IMPLICIT for Newmark's implicit integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
+        "write EXPLICIT (or leave MODE blank) for the explicit time integration, IMPLICIT for Newmark's implicit integration, RK (or RK45) for the error-controlled Runge-Kutta integration, STATIC for a static solution by load steps, or MODAL for the natural frequencies and mode shapes",
     ),
     (
         "E271",
         "MODE IMPLICIT without a time step DT",
         "give DT on *CONTROL card 1: the implicit step is chosen for accuracy, not from the explicit critical step",
+    ),
+    (
+        "E272",
+        "MODE RK with DTMIN not below DTMAX",
+        "give a smallest step DTMIN below the largest step DTMAX on *CONTROL card 3, or leave either blank for its default",
     ),
     (
         "W301",
