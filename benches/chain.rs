@@ -69,7 +69,7 @@ fn main() {
         peer_table();
     }
     if !table_only {
-        let mut c = Criterion::default().configure_from_args();
+        let mut c = Criterion::default().without_plots().configure_from_args();
         criterion_steps(&mut c);
         c.final_summary();
     }

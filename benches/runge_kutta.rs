@@ -44,7 +44,7 @@ fn whole_runs(c: &mut Criterion) {
 }
 
 fn main() {
-    let mut c = Criterion::default().configure_from_args();
+    let mut c = Criterion::default().without_plots().configure_from_args();
     whole_runs(&mut c);
     c.final_summary();
 }

@@ -124,7 +124,7 @@ fn main() {
         table();
     }
     if !table_only {
-        let mut c = Criterion::default().configure_from_args();
+        let mut c = Criterion::default().without_plots().configure_from_args();
         criterion_modes(&mut c);
         c.final_summary();
     }

@@ -1,7 +1,7 @@
 //! decks/head_on_headrest.hsm run end to end (deck -> model -> run): a 4.5 kg head at
 //! 2 m/s onto a foam head restraint (k = 2e4 N/m, zeta = 0.15), against the closed form
 //! of the linear contact oscillator with its force clipped at zero (the deck's header,
-//! docs/sections/contact.md): rebound speed e v0 with
+//! docs/theory.md, section 17): rebound speed e v0 with
 //! e = exp(-zeta / sqrt(1 - zeta^2) atan2(2 zeta sqrt(1 - zeta^2), 2 zeta^2 - 1)),
 //! peak normal force max over t of k d + c d' with d = v0 / omega_d exp(-zeta omega t)
 //! sin(omega_d t); and the node that passes over the restraint's edge never touches it.

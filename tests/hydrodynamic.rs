@@ -1,5 +1,5 @@
 //! Hydrodynamic (fluid-filled volume) elements against closed forms
-//! (docs/sections/hydrodynamic.md):
+//! (docs/theory.md, section 16):
 //! - uniform compression of a cube: each face carries p = K dV / V0 times its area;
 //! - a sheared, stretched and rotated box has volume det(F) a b c, a rotated square
 //!   frustum h (A1 + sqrt(A1 A2) + A2) / 3;

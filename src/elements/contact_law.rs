@@ -1,4 +1,4 @@
-//! The force of one contact pair: a node against a rigid patch (docs/sections/contact.md).
+//! The force of one contact pair: a node against a rigid patch (docs/theory.md, section 17).
 //!
 //! With the anchor a (the patch's first node), the patch body's angular velocity w and
 //! the current normal n, the node p has the signed gap s = n . (p - a) and the velocity

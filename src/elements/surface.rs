@@ -14,7 +14,7 @@
 //! zero while it carries none (open, beside the patch, or clipped). A contact that
 //! closes raises `stiffening` to infinity (its stiffness from zero), so the run
 //! re-estimates the critical step within `solver::run::STIFFENING_EVERY` steps
-//! (docs/sections/contact.md).
+//! (docs/theory.md, section 17).
 
 use super::beam::dual::{Dual, Real};
 use super::contact_law::{ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy};

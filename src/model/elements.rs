@@ -294,7 +294,7 @@ pub enum PenetrationLaw {
 /// contact node behind the front plane and over the patch is pushed out along n by
 /// N = law(d) + c d' (clipped at zero: the surface never pulls), with Coulomb friction
 /// mu N against its slip velocity, regularised below `stick_velocity`
-/// (docs/sections/contact.md).
+/// (docs/theory.md, section 17).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Surface {
     pub id: u32,

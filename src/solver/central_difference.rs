@@ -300,10 +300,21 @@ impl<'m> CentralDifference<'m> {
 
     /// Puts body b at its position at t = 0 plus `displacement[b]`, turned by
     /// `rotation[b]` (global axes) from its orientation at t = 0, at rest, and evaluates
-    /// the forces there: a mode shape's configuration for the plot file, or a trial
-    /// configuration of a static solution.
+    /// the forces there at the current time: a mode shape's configuration for the plot
+    /// file.
     pub fn impose_configuration(
         &mut self,
+        displacement: &[Vec3],
+        rotation: &[UnitQuaternion<f64>],
+    ) {
+        self.impose_configuration_at(self.time(), displacement, rotation);
+    }
+
+    /// `impose_configuration` with the element families evaluated at time `t` (a
+    /// static solution's pseudo-time: an actuator's stroke, a muscle's activation).
+    pub fn impose_configuration_at(
+        &mut self,
+        t: f64,
         displacement: &[Vec3],
         rotation: &[UnitQuaternion<f64>],
     ) {
@@ -323,7 +334,7 @@ impl<'m> CentralDifference<'m> {
         }
         self.point_kinematics();
         self.element_forces();
-        self.family_forces(self.time(), 0.0);
+        self.family_forces(t, 0.0);
     }
 
     /// Puts every body at its position at t = 0 plus `displacement[b]`, turned by

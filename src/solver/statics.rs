@@ -168,7 +168,7 @@ pub fn equilibrium(
         return Err(StaticError::NoFreeDof);
     }
     let length = model_length(model);
-    cd.impose_configuration(&config.displacement, &config.rotation);
+    cd.impose_configuration_at(t, &config.displacement, &config.rotation);
     let mut r = residual(cd, &dofs, t, g, length);
     // The reference: the external load, or the first residual when there is none
     // (internal preloads), so that the test is relative either way.
@@ -198,8 +198,33 @@ pub fn equilibrium(
                 k.row_mut(row).scale_mut(1.0 / length);
             }
         }
-        let lu = k.lu();
-        let Some(dq) = lu.solve(&r) else {
+        // A free motion nothing resists (the spin of a bar between a spherical and a
+        // cylindrical joint) makes K singular although the equilibrium is defined: a
+        // tiny spring on every degree of freedom (1e-9 of the stiffest, translations and
+        // rotations apart) regularises the solve without changing the solution, which
+        // only the residual decides. A loaded mechanism then asks for an enormous step:
+        // that is reported as the singular stiffness it is.
+        let largest = |rot: bool| {
+            dofs.iter()
+                .enumerate()
+                .filter(|(_, d)| (d.direction >= 3) == rot)
+                .map(|(i, _)| k[(i, i)].abs())
+                .fold(0.0, f64::max)
+        };
+        let (shift_t, shift_r) = (1e-9 * largest(false), 1e-9 * largest(true));
+        for (i, d) in dofs.iter().enumerate() {
+            k[(i, i)] += if d.direction < 3 { shift_t } else { shift_r };
+        }
+        let singular = |index: usize| {
+            let d = dofs[index];
+            StaticError::Singular {
+                time: t,
+                iteration: iterations,
+                body: model.bodies[d.body].id,
+                direction: DIRECTIONS[d.direction],
+            }
+        };
+        let Some(dq) = k.lu().solve(&r) else {
             let weakest = (0..dofs.len())
                 .min_by(|&a, &b| {
                     lin.stiffness[(a, a)]
@@ -207,22 +232,21 @@ pub fn equilibrium(
                         .total_cmp(&lin.stiffness[(b, b)].abs())
                 })
                 .unwrap_or(0);
-            let d = dofs[weakest];
-            return Err(StaticError::Singular {
-                time: t,
-                iteration: iterations,
-                body: model.bodies[d.body].id,
-                direction: DIRECTIONS[d.direction],
-            });
+            return Err(singular(weakest));
         };
-        if !dq.iter().all(|v| v.is_finite()) {
-            let d = dofs[0];
-            return Err(StaticError::Singular {
-                time: t,
-                iteration: iterations,
-                body: model.bodies[d.body].id,
-                direction: DIRECTIONS[d.direction],
-            });
+        // The step of each degree of freedom against the model's size (rotations in
+        // radians): beyond 1e3 the tiny spring, not the model, carried the load.
+        let runaway = (0..dofs.len())
+            .map(|i| {
+                let v = dq[i].abs();
+                (i, if dofs[i].direction < 3 { v / length } else { v })
+            })
+            .fold(
+                (0, 0.0),
+                |a, b| if b.1 > a.1 || b.1.is_nan() { b } else { a },
+            );
+        if runaway.1.is_nan() || runaway.1 > 1e3 {
+            return Err(singular(runaway.0));
         }
         let mut turn = vec![Vec3::zeros(); model.bodies.len()];
         for (d, v) in dofs.iter().zip(dq.iter()) {
@@ -237,7 +261,7 @@ pub fn equilibrium(
                 *q = UnitQuaternion::from_scaled_axis(*w) * *q;
             }
         }
-        cd.impose_configuration(&config.displacement, &config.rotation);
+        cd.impose_configuration_at(t, &config.displacement, &config.rotation);
         r = residual(cd, &dofs, t, g, length);
         relative = r.norm() / reference;
     }

@@ -140,7 +140,15 @@ pub fn settle_and_compare(model: &Model, dt: f64, end: f64) -> (f64, f64) {
     while cd.time() < end {
         cd.step();
     }
-    let a = analysis(model, cd.time());
+    let t = cd.time();
+    compare(&cd, model, t)
+}
+
+/// The forces of `cd`'s last evaluation (a settled run, or a static solution at
+/// pseudo-time t) against the static analysis at t: the largest force error over the
+/// payload, and the force balance residual on L1.
+pub fn compare(cd: &CentralDifference, model: &Model, t: f64) -> (f64, f64) {
+    let a = analysis(model, t);
     let scale = a.payload.norm();
     let (tensions, legs, joint) = equilibrium(&a);
     let mut on_l1 = a.payload;
