@@ -190,6 +190,10 @@ pub struct ModalRequest {
     pub amplitude: Option<f64>,
     /// Frames per cycle of a mode's plot file. Default 24.
     pub frames: usize,
+    /// Linearise about the static equilibrium under gravity and the loads at t = 0
+    /// (the prescribed degrees of freedom held) instead of the deck's configuration.
+    /// Default `None`.
+    pub equilibrium: Option<StaticRequest>,
 }
 
 impl Default for ModalRequest {
@@ -198,6 +202,7 @@ impl Default for ModalRequest {
             modes: 10,
             amplitude: None,
             frames: 24,
+            equilibrium: None,
         }
     }
 }

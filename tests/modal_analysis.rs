@@ -292,3 +292,46 @@ fn a_free_degree_of_freedom_without_inertia_is_an_error() {
         }
     );
 }
+
+/// A mass hanging from a fixed point on a spring (stiffness k, free length L0) under
+/// gravity, free in x and z: about the deck's unstretched configuration its swing has
+/// no stiffness; about its static equilibrium (length L = L0 + m g / k, tension m g)
+/// the geometric stiffness T / L makes it a pendulum, omega^2 = g / L, beside the
+/// bounce omega^2 = k / m.
+#[test]
+fn hanging_mass_about_its_equilibrium_swings_as_a_pendulum() {
+    let (k, m, l0, g) = (2.0e3, 0.5, 0.3, 9.81);
+    let mut mb = ModelBuilder::new("hanging", 1.0, Some(1e-4));
+    let top = mb.body(Vec3::zeros(), 1.0, Mat3::identity());
+    mb.model.bodies[top].fixed = [true; 6];
+    let bob = mb.body(Vec3::new(0.0, 0.0, -l0), m, Mat3::identity());
+    mb.model.bodies[bob].fixed = [false, true, false, true, true, true];
+    mb.spring(NodeRef::Primary(top), NodeRef::Primary(bob), k, 0.0);
+    mb.model.solution.gravity = Vec3::new(0.0, 0.0, -g);
+    let model = mb.build();
+    let at_deck = modal(&model).unwrap();
+    assert!(
+        at_deck.modes[0].eigenvalue.abs() < 1e-9,
+        "{}",
+        at_deck.modes[0].eigenvalue
+    );
+    let request = hsm::model::StaticRequest {
+        steps: 1,
+        tolerance: 1e-12,
+        max_iterations: 20,
+    };
+    let settled = hsm::solver::modal::modal_about(&model, Some(&request)).unwrap();
+    let length = l0 + m * g / k;
+    let sag = -settled.base.displacement[1].z;
+    let swing = (g / length).sqrt();
+    let bounce = (k / m).sqrt();
+    println!(
+        "sag {sag:.8e} (m g / k {:.8e}); swing {:.8} vs sqrt(g / L) {swing:.8}; bounce {:.8} vs {bounce:.8}",
+        m * g / k,
+        settled.modes[0].omega(),
+        settled.modes[1].omega()
+    );
+    assert!(rel(sag, m * g / k) < 1e-9);
+    assert!(rel(settled.modes[0].omega(), swing) < 1e-9);
+    assert!(rel(settled.modes[1].omega(), bounce) < 1e-9);
+}

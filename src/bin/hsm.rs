@@ -158,11 +158,11 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
     });
     bar.finish();
     match result {
-        Ok(report) if matches!(model.solution.analysis, hsm::model::Analysis::Static(_)) => {
+        Ok(report) if !report.detail.is_empty() => {
             eprintln!(
-                "{}: static solution in {} load steps to t = {:.6e} in {:.2} s; results in {}",
+                "{}: {} to t = {:.6e} in {:.2} s; results in {}",
                 deck.display(),
-                report.state.step,
+                report.detail,
                 report.state.time,
                 started.elapsed().as_secs_f64(),
                 dir.display()
@@ -212,7 +212,7 @@ fn modal(
     request: &hsm::model::ModalRequest,
 ) -> ExitCode {
     let started = Instant::now();
-    let result = match hsm::solver::modal::modal(model) {
+    let result = match hsm::solver::modal::modal_about(model, request.equilibrium.as_ref()) {
         Ok(r) => r,
         Err(e) => {
             eprintln!("error: {}: modal analysis: {e}", deck.display());

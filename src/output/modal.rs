@@ -314,12 +314,13 @@ fn write_mode_plot(
     } else {
         1.0
     };
+    let base = &result.base;
     for j in 0..=frames {
         let phase = j as f64 / frames as f64;
         let s = scale * (std::f64::consts::TAU * phase).sin();
         for b in 0..nb {
-            d[b] = s * translation[b];
-            r[b] = UnitQuaternion::from_scaled_axis(s * rotation[b]);
+            d[b] = base.displacement[b] + s * translation[b];
+            r[b] = UnitQuaternion::from_scaled_axis(s * rotation[b]) * base.rotation[b];
         }
         cd.impose_configuration(&d, &r);
         cd.fill_state(&mut state);

@@ -5,7 +5,8 @@
 //! first-order system [[0, I], [-M^-1 K, -M^-1 C]] (docs/theory.md, section 19).
 
 use super::linearised::Linearised;
-use crate::model::Model;
+use super::statics::Configuration;
+use crate::model::{Model, StaticRequest};
 use nalgebra::{DMatrix, DVector};
 
 /// One undamped mode.
@@ -50,6 +51,9 @@ pub struct DampedMode {
 
 #[derive(Debug, Clone)]
 pub struct ModalResult {
+    /// The configuration the model is linearised about: the deck's, or its static
+    /// equilibrium.
+    pub base: Configuration,
     pub linearised: Linearised,
     /// By ascending eigenvalue.
     pub modes: Vec<Mode>,
@@ -66,13 +70,34 @@ pub enum ModalError {
         "the mass matrix is singular on the free degrees of freedom (body {body} direction {direction} has no mass or inertia): fix that degree of freedom or give the body inertia"
     )]
     SingularMass { body: u32, direction: &'static str },
+    #[error("no static equilibrium to linearise about: {0}")]
+    NoEquilibrium(String),
 }
 
 const DIRECTIONS: [&str; 6] = ["X", "Y", "Z", "RX", "RY", "RZ"];
 
 /// The modes of `model` about its initial configuration.
 pub fn modal(model: &Model) -> Result<ModalResult, ModalError> {
-    let lin = Linearised::initial(model);
+    modal_about(model, None)
+}
+
+/// The modes of `model` about its static equilibrium under gravity and the loads at
+/// t = 0 (found by `statics::equilibrium_by_steps` with `equilibrium`), or about its
+/// initial configuration when `equilibrium` is `None`.
+pub fn modal_about(
+    model: &Model,
+    equilibrium: Option<&StaticRequest>,
+) -> Result<ModalResult, ModalError> {
+    let mut base = Configuration::initial(model);
+    let lin = match equilibrium {
+        None => Linearised::initial(model),
+        Some(request) => {
+            let mut cd = crate::solver::CentralDifference::new(model, 1.0);
+            crate::solver::statics::equilibrium_by_steps(&mut cd, &mut base, request)
+                .map_err(|e| ModalError::NoEquilibrium(e.to_string()))?;
+            Linearised::of(&cd)
+        }
+    };
     if lin.is_empty() {
         return Err(ModalError::NoFreeDof);
     }
@@ -121,6 +146,7 @@ pub fn modal(model: &Model) -> Result<ModalResult, ModalError> {
         vec![]
     };
     Ok(ModalResult {
+        base,
         linearised: lin,
         modes,
         damped,

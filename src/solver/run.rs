@@ -121,6 +121,9 @@ pub struct RunReport {
     pub summary: Summary,
     pub state: State,
     pub step_control: StepControl,
+    /// What the solution mode did, in a line for the user (its iterations and steps);
+    /// empty for the explicit integration, whose step control says it.
+    pub detail: String,
 }
 
 /// What the re-estimates of the critical step did to the time step.
@@ -183,7 +186,7 @@ pub fn run(
 ) -> Result<RunReport, RunError> {
     let summary = summary(model);
     // The other solution modes write their states through the same sink.
-    let fixed_step = |summary: Summary, state: State, dt: f64| RunReport {
+    let fixed_step = |summary: Summary, state: State, dt: f64, detail: String| RunReport {
         summary,
         state,
         step_control: StepControl {
@@ -191,17 +194,40 @@ pub fn run(
             smallest: dt,
             largest: dt,
         },
+        detail,
     };
     let equilibrium = match model.solution.analysis {
         Analysis::Static(request) => {
-            let (_, state) = super::statics::run_static(model, &request, sink, progress)?;
+            let (steps, state) = super::statics::run_static(model, &request, sink, progress)?;
             let dt = summary.time_step.used;
-            return Ok(fixed_step(summary, state, dt));
+            let iterations: usize = steps.iter().map(|s| s.iterations).sum();
+            let most = steps.iter().map(|s| s.iterations).max().unwrap_or(0);
+            let residual = steps
+                .iter()
+                .map(|s| s.relative_residual)
+                .fold(0.0, f64::max);
+            let detail = format!(
+                "static solution: {} load steps, {iterations} Newton iterations (at most {most} in a step), largest converged relative residual {residual:.2e} (TOL {:.1e})",
+                steps.len(),
+                request.tolerance
+            );
+            return Ok(fixed_step(summary, state, dt, detail));
         }
         Analysis::Implicit(request) => {
-            let (_, state) = super::newmark::run_implicit(model, &request, sink, progress)?;
+            let (stats, state) = super::newmark::run_implicit(model, &request, sink, progress)?;
             let dt = model.solution.dt.unwrap_or(summary.time_step.used);
-            return Ok(fixed_step(summary, state, dt));
+            let detail = format!(
+                "implicit Newmark (beta {}, gamma {}): {} steps of {dt:.4e}, {} Newton iterations (at most {} in a step), {} step halvings, largest converged relative residual {:.2e} (TOL {:.1e})",
+                request.beta,
+                request.gamma,
+                stats.steps,
+                stats.iterations,
+                stats.most_iterations,
+                stats.cuts,
+                stats.worst_residual,
+                request.tolerance
+            );
+            return Ok(fixed_step(summary, state, dt, detail));
         }
         Analysis::RungeKutta(request) => {
             let (stats, state) =
@@ -214,6 +240,15 @@ pub fn run(
                     smallest: stats.smallest,
                     largest: stats.largest,
                 },
+                detail: format!(
+                    "Runge-Kutta 5(4) to RTOL {:.1e}: {} steps accepted, {} rejected, {} force evaluations, steps from {:.4e} to {:.4e}",
+                    request.rtol,
+                    stats.accepted,
+                    stats.rejected,
+                    stats.evaluations,
+                    stats.smallest,
+                    stats.largest
+                ),
             });
         }
         Analysis::Explicit { equilibrium } => equilibrium,
@@ -325,6 +360,7 @@ pub fn run(
             summary,
             state,
             step_control: adapt,
+            detail: String::new(),
         }),
         Termination::Failed(m) => Err(RunError::Unstable(m)),
     }

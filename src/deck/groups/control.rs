@@ -202,6 +202,18 @@ fn tolerance(f: &Field, default: f64, sink: &mut Sink) -> f64 {
     }
 }
 
+/// EQUIL: 1 gives `request`, 0 or blank none (E113 otherwise).
+fn equil(f: &Field, request: StaticRequest, what: &str, sink: &mut Sink) -> Option<StaticRequest> {
+    match f.int(sink) {
+        V::Val(1) => Some(request),
+        V::Val(0) | V::Blank | V::Bad => None,
+        V::Val(n) => {
+            range(f, format!("EQUIL = {n} is not 0 or 1"), what, sink);
+            None
+        }
+    }
+}
+
 /// NSTEPS, TOL and MAXIT of a static solution or an initial equilibrium.
 fn static_request(f: &[Field], steps: usize, sink: &mut Sink) -> StaticRequest {
     let mut r = StaticRequest {
@@ -234,19 +246,12 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
         "" | "EXPLICIT" => {
             let f = split(card, G, CONTROL3_EXPLICIT, false, sink);
             let request = static_request(&f, 1, sink);
-            let equilibrium = match f[4].int(sink) {
-                V::Val(1) => Some(request),
-                V::Val(0) | V::Blank | V::Bad => None,
-                V::Val(n) => {
-                    range(
-                        &f[4],
-                        format!("EQUIL = {n} is not 0 or 1"),
-                        "1: start from the static equilibrium under gravity and the loads at t = 0; 0 or blank: from the deck's positions",
-                        sink,
-                    );
-                    None
-                }
-            };
+            let equilibrium = equil(
+                &f[4],
+                request,
+                "1: start from the static equilibrium under gravity and the loads at t = 0; 0 or blank: from the deck's positions",
+                sink,
+            );
             Some(Analysis::Explicit { equilibrium })
         }
         "MODAL" => {
@@ -272,6 +277,16 @@ fn solution_mode(card: &Card, sink: &mut Sink) -> Option<Analysis> {
                 "NFRAME",
                 r.frames,
                 "frames per cycle >= 1 (default 24)",
+                sink,
+            );
+            let settle = StaticRequest {
+                steps: 1,
+                ..StaticRequest::default()
+            };
+            r.equilibrium = equil(
+                &f[4],
+                settle,
+                "1: the modes about the static equilibrium under gravity and the loads at t = 0; 0 or blank: about the deck's positions",
                 sink,
             );
             Some(Analysis::Modal(r))

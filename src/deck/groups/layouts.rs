@@ -25,7 +25,13 @@ pub const CONTROL2: &[Spec] = &[
     int("NPAR"),
 ];
 /// *CONTROL card 3 for each solution mode: the mode and its parameters.
-pub const CONTROL3_MODAL: &[Spec] = &[text("MODE", 10), int("NMODES"), real("AMPL"), int("NFRAME")];
+pub const CONTROL3_MODAL: &[Spec] = &[
+    text("MODE", 10),
+    int("NMODES"),
+    real("AMPL"),
+    int("NFRAME"),
+    int("EQUIL"),
+];
 pub const CONTROL3_IMPLICIT: &[Spec] = &[
     text("MODE", 10),
     real("BETA"),
