@@ -1,5 +1,6 @@
 //! Solvers: Model -> a stream of States.
 
+pub mod body_dynamics;
 pub mod central_difference;
 pub mod dof;
 pub mod dormand_prince;

@@ -13,6 +13,7 @@
 //! functions through the same relations; fixed ones stay at rest.
 
 use super::CentralDifference;
+use super::body_dynamics::{angular_acceleration, load_power};
 use super::dof::{DofMode, dof_modes};
 use super::linearised::{Linearised, free_dofs};
 use super::run::RunError;
@@ -100,43 +101,16 @@ pub fn run_implicit(
         alpha: vec![Vec3::zeros(); nb],
     };
     for b in 0..nb {
-        let j = inertia[b];
-        let m = cd.moment[b];
         // alpha = J^-1 (M - w x J w) on free rotations; prescribed from their functions.
-        let rhs = m - now.w[b].cross(&(j * now.w[b]));
         let free: [bool; 3] = std::array::from_fn(|d| modes[b][3 + d].is_free());
-        let mut alpha = Vec3::zeros();
-        for d in 0..3 {
-            if let DofMode::Prescribed { kind, function } = modes[b][3 + d] {
-                alpha[d] = match kind {
-                    MotionKind::Acceleration => function.eval(&model.curves, 0.0),
-                    _ => 0.0,
-                };
-            }
-        }
-        let mut jf = Mat3::identity();
-        let mut r = rhs - j * alpha;
-        for d in 0..3 {
-            for e in 0..3 {
-                jf[(d, e)] = if free[d] && free[e] {
-                    j[(d, e)]
-                } else if d == e {
-                    1.0
-                } else {
-                    0.0
-                };
-            }
-            if !free[d] {
-                r[d] = 0.0;
-            }
-        }
-        let solved = jf.lu().solve(&r).unwrap_or_default();
-        for d in 0..3 {
-            if free[d] {
-                alpha[d] = solved[d];
-            }
-        }
-        now.alpha[b] = alpha;
+        let known = Vec3::from_fn(|d, _| match modes[b][3 + d] {
+            DofMode::Prescribed {
+                kind: MotionKind::Acceleration,
+                function,
+            } => function.eval(&model.curves, 0.0),
+            _ => 0.0,
+        });
+        now.alpha[b] = angular_acceleration(&inertia[b], &now.w[b], &cd.moment[b], known, free);
     }
     let mut work = [0.0f64; 3];
     let mut power = powers(&cd, model, &now, 0.0, &mass, &inertia);
@@ -577,24 +551,6 @@ fn powers(
         reaction,
         cd.damping_power(),
     ]
-}
-
-/// Power of the applied loads at their points at time t.
-fn load_power(cd: &CentralDifference, model: &Model, t: f64) -> f64 {
-    model
-        .loads
-        .iter()
-        .map(|l| {
-            let p = cd.points.index(l.node);
-            let value = l.function.eval(&model.curves, t);
-            let b = cd.points.body[p] as usize;
-            if l.dof < 3 {
-                value * cd.points.vel[p][l.dof]
-            } else {
-                value * cd.omega[b][l.dof - 3]
-            }
-        })
-        .sum()
 }
 
 #[cfg(test)]

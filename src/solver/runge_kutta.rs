@@ -16,6 +16,7 @@
 //! stage's offset from the step start and commit once per accepted step.
 
 use super::CentralDifference;
+use super::body_dynamics::{angular_acceleration, load_power};
 use super::dof::{DofMode, dof_modes};
 use super::dormand_prince::{DormandPrince, step_factor};
 use super::run::RunError;
@@ -214,33 +215,9 @@ impl Bodies<'_> {
                 m * self.inertia[b] * m.transpose()
             };
             let w = self.w[b];
-            let rhs = cd.moment[b] - w.cross(&(j * w));
-            let mut alpha = Vec3::new(known[3], known[4], known[5]);
             let free: [bool; 3] = std::array::from_fn(|d| modes[3 + d].is_free());
-            if free.iter().any(|&f| f) {
-                let mut jf = Mat3::identity();
-                let mut r = rhs - j * alpha;
-                for d in 0..3 {
-                    for e in 0..3 {
-                        jf[(d, e)] = if free[d] && free[e] {
-                            j[(d, e)]
-                        } else if d == e {
-                            1.0
-                        } else {
-                            0.0
-                        };
-                    }
-                    if !free[d] {
-                        r[d] = 0.0;
-                    }
-                }
-                let solved = jf.lu().solve(&r).unwrap_or_default();
-                for d in 0..3 {
-                    if free[d] {
-                        alpha[d] = solved[d];
-                    }
-                }
-            }
+            let known = Vec3::new(known[3], known[4], known[5]);
+            let alpha = angular_acceleration(&j, &w, &cd.moment[b], known, free);
             self.a[b] = a;
             self.alpha[b] = alpha;
             let phi = Vec3::new(
@@ -278,24 +255,6 @@ impl Bodies<'_> {
         k[n + 1] = reaction;
         k[n + 2] = cd.damping_power();
     }
-}
-
-/// Power of the applied loads at their points at time t.
-fn load_power(cd: &CentralDifference, model: &Model, t: f64) -> f64 {
-    model
-        .loads
-        .iter()
-        .map(|l| {
-            let p = cd.points.index(l.node);
-            let value = l.function.eval(&model.curves, t);
-            let b = cd.points.body[p] as usize;
-            if l.dof < 3 {
-                value * cd.points.vel[p][l.dof]
-            } else {
-                value * cd.omega[b][l.dof - 3]
-            }
-        })
-        .sum()
 }
 
 /// One output schedule: due at each multiple of its interval.
