@@ -202,6 +202,14 @@ fn static_cantilever_deck_deflects_by_the_closed_form() {
         let share = -row[dz] / last;
         assert!((share - i as f64 / 4.0).abs() < 1e-4, "step {i}: {share}");
     }
+    // The listing's termination section says how the load steps converged.
+    let listing = std::fs::read_to_string(out.join("cantilever_static.lst")).unwrap();
+    let line = listing
+        .lines()
+        .find(|l| l.contains("static solution: 4 load steps"))
+        .expect("the listing reports the load steps");
+    println!("{}", line.trim());
+    assert!(line.contains("Newton iterations") && line.contains("TOL 1.0e-8"));
     let _ = std::fs::remove_dir_all(&out);
 }
 

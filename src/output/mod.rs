@@ -41,6 +41,13 @@ pub trait ResultSink {
         let _ = (t, dt);
         Ok(())
     }
+
+    /// A solution mode other than the explicit integration says, once before `finish`,
+    /// what it did (its iterations and steps). Writers that do not report it ignore it.
+    fn solution_report(&mut self, text: &str) -> io::Result<()> {
+        let _ = text;
+        Ok(())
+    }
 }
 
 /// All results of one run in one folder: `<deck_stem>.lst`, `<deck_stem>.hsp`,
@@ -116,6 +123,10 @@ impl ResultSink for OutputFolder {
 
     fn time_step(&mut self, t: f64, dt: f64) -> io::Result<()> {
         self.listing.time_step(t, dt)
+    }
+
+    fn solution_report(&mut self, text: &str) -> io::Result<()> {
+        self.listing.solution_report(text)
     }
 
     fn finish(&mut self, state: &State, termination: &Termination) -> io::Result<()> {

@@ -211,8 +211,24 @@ pub fn run_implicit(
         }
         progress(step, steps);
     }
+    sink.solution_report(&summary_line(&stats, request, h))?;
     sink.finish(&state, &Termination::Normal)?;
     Ok((stats, state))
+}
+
+/// What an implicit run did, in a line (the listing's termination section, stderr).
+pub fn summary_line(stats: &ImplicitStats, request: &ImplicitRequest, dt: f64) -> String {
+    format!(
+        "implicit Newmark (beta {}, gamma {}): {} steps of {dt:.4e}, {} Newton iterations (at most {} in a step), {} step halvings, largest converged relative residual {:.2e} (TOL {:.1e})",
+        request.beta,
+        request.gamma,
+        stats.steps,
+        stats.iterations,
+        stats.most_iterations,
+        stats.cuts,
+        stats.worst_residual,
+        request.tolerance
+    )
 }
 
 /// Times a step may be halved when Newton's method finds no solution.

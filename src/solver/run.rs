@@ -200,33 +200,13 @@ pub fn run(
         Analysis::Static(request) => {
             let (steps, state) = super::statics::run_static(model, &request, sink, progress)?;
             let dt = summary.time_step.used;
-            let iterations: usize = steps.iter().map(|s| s.iterations).sum();
-            let most = steps.iter().map(|s| s.iterations).max().unwrap_or(0);
-            let residual = steps
-                .iter()
-                .map(|s| s.relative_residual)
-                .fold(0.0, f64::max);
-            let detail = format!(
-                "static solution: {} load steps, {iterations} Newton iterations (at most {most} in a step), largest converged relative residual {residual:.2e} (TOL {:.1e})",
-                steps.len(),
-                request.tolerance
-            );
+            let detail = super::statics::summary_line(&steps, &request);
             return Ok(fixed_step(summary, state, dt, detail));
         }
         Analysis::Implicit(request) => {
             let (stats, state) = super::newmark::run_implicit(model, &request, sink, progress)?;
             let dt = model.solution.dt.unwrap_or(summary.time_step.used);
-            let detail = format!(
-                "implicit Newmark (beta {}, gamma {}): {} steps of {dt:.4e}, {} Newton iterations (at most {} in a step), {} step halvings, largest converged relative residual {:.2e} (TOL {:.1e})",
-                request.beta,
-                request.gamma,
-                stats.steps,
-                stats.iterations,
-                stats.most_iterations,
-                stats.cuts,
-                stats.worst_residual,
-                request.tolerance
-            );
+            let detail = super::newmark::summary_line(&stats, &request, dt);
             return Ok(fixed_step(summary, state, dt, detail));
         }
         Analysis::RungeKutta(request) => {
@@ -240,15 +220,7 @@ pub fn run(
                     smallest: stats.smallest,
                     largest: stats.largest,
                 },
-                detail: format!(
-                    "Runge-Kutta 5(4) to RTOL {:.1e}: {} steps accepted, {} rejected, {} force evaluations, steps from {:.4e} to {:.4e}",
-                    request.rtol,
-                    stats.accepted,
-                    stats.rejected,
-                    stats.evaluations,
-                    stats.smallest,
-                    stats.largest
-                ),
+                detail: super::runge_kutta::summary_line(&stats, &request),
             });
         }
         Analysis::Explicit { equilibrium } => equilibrium,

@@ -448,6 +448,20 @@ pub fn run_runge_kutta(
         progress((1000.0 * t / end) as u64, 1000);
     }
     report(&mut cd, &sys, &mut state, stats.accepted, t, &y, &mut work);
+    sink.solution_report(&summary_line(&stats, request))?;
     sink.finish(&state, &Termination::Normal)?;
     Ok((stats, state))
+}
+
+/// What a Runge-Kutta run did, in a line (the listing's termination section, stderr).
+pub fn summary_line(stats: &RkStats, request: &RungeKuttaRequest) -> String {
+    format!(
+        "Runge-Kutta 5(4) to RTOL {:.1e}: {} steps accepted, {} rejected, {} force evaluations, steps from {:.4e} to {:.4e}",
+        request.rtol,
+        stats.accepted,
+        stats.rejected,
+        stats.evaluations,
+        stats.smallest,
+        stats.largest
+    )
 }

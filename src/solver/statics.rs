@@ -331,6 +331,22 @@ pub fn run_static(
         sink.record(&state, due)?;
         progress(i as u64, n as u64);
     }
+    sink.solution_report(&summary_line(&steps, request))?;
     sink.finish(&state, &Termination::Normal)?;
     Ok((steps, state))
+}
+
+/// What a static solution did, in a line (the listing's termination section, stderr).
+pub fn summary_line(steps: &[LoadStep], request: &StaticRequest) -> String {
+    let iterations: usize = steps.iter().map(|s| s.iterations).sum();
+    let most = steps.iter().map(|s| s.iterations).max().unwrap_or(0);
+    let residual = steps
+        .iter()
+        .map(|s| s.relative_residual)
+        .fold(0.0, f64::max);
+    format!(
+        "static solution: {} load steps, {iterations} Newton iterations (at most {most} in a step), largest converged relative residual {residual:.2e} (TOL {:.1e})",
+        steps.len(),
+        request.tolerance
+    )
 }

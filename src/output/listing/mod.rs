@@ -104,6 +104,9 @@ pub struct Listing<W: Write = BufWriter<File>> {
     ctx: Option<Ctx>,
     /// Step changes during the run: count, smallest and largest step, last change time.
     step_changes: (u64, f64, f64, f64),
+    /// What a solution mode other than the explicit integration did (its iterations),
+    /// printed in the termination section.
+    solution: String,
 }
 
 impl Listing<BufWriter<File>> {
@@ -213,6 +216,7 @@ impl<W: Write> Listing<W> {
             out,
             ctx: None,
             step_changes: (0, 0.0, 0.0, 0.0),
+            solution: String::new(),
         }
     }
 
@@ -394,6 +398,9 @@ impl<W: Write> ResultSink for Listing<W> {
             .as_ref()
             .map(|c| (state.time, c.labels.time.clone()));
         write_termination(&mut self.out, time, termination)?;
+        if !self.solution.is_empty() {
+            writeln!(self.out, "  {}", self.solution)?;
+        }
         let (n, smallest, largest, last) = self.step_changes;
         if n > 0 {
             let unit = self
@@ -411,6 +418,11 @@ impl<W: Write> ResultSink for Listing<W> {
             )?;
         }
         self.out.flush()
+    }
+
+    fn solution_report(&mut self, text: &str) -> io::Result<()> {
+        self.solution = text.to_string();
+        Ok(())
     }
 
     fn time_step(&mut self, t: f64, dt: f64) -> io::Result<()> {
