@@ -13,6 +13,7 @@ pub mod points;
 pub mod rotation;
 pub mod run;
 pub mod runge_kutta;
+pub mod schedule;
 pub mod statics;
 pub mod timestep;
 

@@ -112,8 +112,17 @@ pub fn run_implicit(
         });
         now.alpha[b] = angular_acceleration(&inertia[b], &now.w[b], &cd.moment[b], known, free);
     }
+    let ctx = Context {
+        model,
+        request,
+        dofs: &dofs,
+        modes: &modes,
+        mass: &mass,
+        inertia: &inertia,
+        length,
+    };
     let mut work = [0.0f64; 3];
-    let mut power = powers(&cd, model, &now, 0.0, &mass, &inertia);
+    let mut power = powers(&ctx, &cd, &now, 0.0);
 
     sink.begin(model, &summary)?;
     let sol = &model.solution;
@@ -136,15 +145,6 @@ pub fn run_implicit(
         },
     )?;
     let mut next = now.clone();
-    let ctx = Context {
-        model,
-        request,
-        dofs: &dofs,
-        modes: &modes,
-        mass: &mass,
-        inertia: &inertia,
-        length,
-    };
     for step in 1..=steps {
         let t1 = (step as f64 * h).min(sol.end_time);
         let t0 = (step - 1) as f64 * h;
@@ -167,7 +167,7 @@ pub fn run_implicit(
                     stats.most_iterations = stats.most_iterations.max(iterations);
                     stats.worst_residual = stats.worst_residual.max(relative);
                     // Energy terms by the trapezoidal rule over the (sub)step.
-                    let p1 = powers(&cd, model, &next, ts, &mass, &inertia);
+                    let p1 = powers(&ctx, &cd, &next, ts);
                     for k in 0..3 {
                         work[k] += 0.5 * hs * (power[k] + p1[k]);
                     }
@@ -532,15 +532,8 @@ fn iteration_matrix(
 
 /// Power of the external loads, of the reactions at constrained degrees of freedom, and
 /// of the dampers, at the last evaluation.
-fn powers(
-    cd: &CentralDifference,
-    model: &Model,
-    m: &Motion,
-    t: f64,
-    mass: &[f64],
-    inertia: &[Mat3],
-) -> [f64; 3] {
-    let modes = dof_modes(model);
+fn powers(c: &Context, cd: &CentralDifference, m: &Motion, t: f64) -> [f64; 3] {
+    let (model, modes, mass, inertia) = (c.model, c.modes, c.mass, c.inertia);
     let g = model.solution.gravity;
     let mut external = 0.0;
     let mut reaction = 0.0;

@@ -4,6 +4,7 @@
 //! (times are step * dt, never accumulated, so they do not drift).
 
 use super::central_difference::CentralDifference;
+use super::schedule::Schedule;
 use super::timestep::{self, Linearisation, RECHECK_EVERY};
 use crate::model::{Analysis, Model};
 use crate::output::ResultSink;
@@ -91,29 +92,6 @@ pub fn steps_for(end: f64, dt: f64) -> u64 {
         return 0;
     }
     (end / dt - 1e-9).ceil().max(0.0) as u64
-}
-
-/// Output schedule of one kind.
-struct Schedule {
-    interval: f64,
-    next: u64,
-}
-
-impl Schedule {
-    fn due(&mut self, t: f64, dt: f64) -> bool {
-        if self.interval.is_nan() || self.interval <= 0.0 {
-            return false;
-        }
-        // Due on the first step whose time reaches the next multiple (within a step's round-off).
-        if t + 1e-9 * dt >= self.next as f64 * self.interval {
-            while self.next as f64 * self.interval <= t + 1e-9 * dt {
-                self.next += 1;
-            }
-            true
-        } else {
-            false
-        }
-    }
 }
 
 /// Result of a finished run.
@@ -253,18 +231,9 @@ pub fn run(
     }
     let sol = &model.solution;
     let end = sol.end_time;
-    let mut csv = Schedule {
-        interval: sol.output_interval,
-        next: 0,
-    };
-    let mut print = Schedule {
-        interval: sol.print_interval,
-        next: 0,
-    };
-    let mut plot = Schedule {
-        interval: sol.plot_interval,
-        next: 0,
-    };
+    let mut csv = Schedule::new(sol.output_interval, 0);
+    let mut print = Schedule::new(sol.print_interval, 0);
+    let mut plot = Schedule::new(sol.plot_interval, 0);
     let mut largest_energy: f64 = 0.0;
     let mut termination = Termination::Normal;
     let mut reported_changes = 0;
@@ -274,9 +243,9 @@ pub fn run(
         let dt = cd.dt;
         let last = t >= end - 1e-9 * dt;
         let mut due = Due {
-            csv: csv.due(t, dt),
-            print: print.due(t, dt),
-            plot: plot.due(t, dt),
+            csv: csv.due(t, 1e-9 * dt),
+            print: print.due(t, 1e-9 * dt),
+            plot: plot.due(t, 1e-9 * dt),
         };
         if last {
             due = Due {

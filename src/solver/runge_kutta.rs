@@ -20,6 +20,7 @@ use super::body_dynamics::{angular_acceleration, load_power};
 use super::dof::{DofMode, dof_modes};
 use super::dormand_prince::{DormandPrince, step_factor};
 use super::run::RunError;
+use super::schedule::Schedule;
 use super::statics::model_length;
 use crate::model::{Mat3, Model, MotionKind, RungeKuttaRequest, TimeFunction, Vec3};
 use crate::output::ResultSink;
@@ -257,32 +258,6 @@ impl Bodies<'_> {
     }
 }
 
-/// One output schedule: due at each multiple of its interval.
-struct Instants {
-    interval: f64,
-    next: u64,
-}
-
-impl Instants {
-    fn time(&self) -> f64 {
-        if self.interval > 0.0 && self.interval.is_finite() {
-            self.next as f64 * self.interval
-        } else {
-            f64::INFINITY
-        }
-    }
-
-    /// Due at t (and moved past it)?
-    fn due(&mut self, t: f64, tiny: f64) -> bool {
-        let mut due = false;
-        while self.time() <= t + tiny {
-            self.next += 1;
-            due = true;
-        }
-        due
-    }
-}
-
 /// The absolute scales of the error weights: displacement L (the model's size),
 /// rotation 1 rad, velocity max(L / TEND, |v_0|), angular velocity max(1 / TEND, |w_0|).
 pub fn error_scales(model: &Model) -> [f64; 4] {
@@ -372,13 +347,16 @@ pub fn run_runge_kutta(
     };
     sink.record(&state, all)?;
     let mut schedules = [sol.output_interval, sol.print_interval, sol.plot_interval]
-        .map(|interval| Instants { interval, next: 1 });
+        .map(|interval| Schedule::new(interval, 1));
     let mut t = 0.0;
     let mut h = dt_max;
     let mut rejected_last = false;
     let mut previous_err = 1e-4;
     while t < end * (1.0 - 1e-12) {
-        let target = schedules.iter().map(Instants::time).fold(end, f64::min);
+        let target = schedules
+            .iter()
+            .map(Schedule::next_time)
+            .fold(end, f64::min);
         // Land on the next instant; stretch up to 10 % rather than leave a sliver.
         let (step, landing) = if target - t <= 1.1 * h {
             (target - t, true)
