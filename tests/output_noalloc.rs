@@ -16,12 +16,13 @@ fn record_allocates_nothing_in_the_steady_state() {
     f.begin(&model(), &summary()).unwrap();
     let states: Vec<_> = (0..500).map(state).collect();
     f.record(&states[0], ALL).unwrap(); // warm-up
-    let before = all();
+    // This thread's count: the harness's main thread allocates at times of its own.
+    let before = mine();
     // Enough rows to fill and flush every BufWriter several times.
     for s in &states[1..] {
         f.record(s, ALL).unwrap();
     }
-    let after = all();
+    let after = mine();
     f.finish(&states[499], &Termination::Normal).unwrap();
     assert_eq!(
         after - before,

@@ -43,11 +43,12 @@ fn record_with_element_families_allocates_nothing() {
     let mut w = PlotWriter::new(BufWriter::new(Counter(0)));
     w.begin_with_layouts(&m, &layout).unwrap();
     w.record(&states[0], ALL).unwrap();
-    let before = all();
+    // This thread's count: the harness's main thread allocates at times of its own.
+    let before = mine();
     for s in &states[1..] {
         w.record(s, ALL).unwrap();
     }
-    let after = all();
+    let after = mine();
     w.finish(&states[499], &Termination::Normal).unwrap();
     assert_eq!(
         after - before,
