@@ -11,7 +11,7 @@
 
 use super::family::{
     Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
-    channel, for_each_element,
+    channel, element_list, for_each_element,
 };
 use crate::model::{Curve, Model, NodeRef, TimeFunction, Vec3};
 
@@ -140,21 +140,7 @@ fn evaluate_leg(k: &Kinematics, a: &Element, committed: &Committed, out: &mut Le
 }
 
 impl ElementFamily for ActuatorFamily {
-    fn name(&self) -> &'static str {
-        "actuator"
-    }
-    fn prefix(&self) -> &'static str {
-        "AC"
-    }
-    fn len(&self) -> usize {
-        self.elements.len()
-    }
-    fn id(&self, i: usize) -> u32 {
-        self.elements[i].id
-    }
-    fn points(&self, i: usize) -> &[usize] {
-        &self.elements[i].points
-    }
+    element_list!("actuator", "AC", elements);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         let committed = &self.committed;

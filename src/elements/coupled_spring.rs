@@ -14,7 +14,8 @@
 //! elastic energy.
 
 use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, for_each_element,
+    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, element_list,
+    for_each_element,
 };
 use super::relative_motion::{Reference, RelativeMotion};
 use crate::model::{Model, NodeRef, Vec3};
@@ -102,25 +103,7 @@ fn dot(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
 }
 
 impl ElementFamily for CoupledSpringFamily {
-    fn name(&self) -> &'static str {
-        "spring6"
-    }
-
-    fn prefix(&self) -> &'static str {
-        "CS"
-    }
-
-    fn len(&self) -> usize {
-        self.elements.len()
-    }
-
-    fn id(&self, i: usize) -> u32 {
-        self.elements[i].id
-    }
-
-    fn points(&self, i: usize) -> &[usize] {
-        &self.elements[i].points
-    }
+    element_list!("spring6", "CS", elements);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         for_each_element(k.parallel, &self.elements, &mut self.outs, |_, e, o| {

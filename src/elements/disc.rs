@@ -15,8 +15,8 @@
 
 use super::disc_law::DiscLaw;
 use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, for_each_element,
-    stiffening_ratio,
+    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, element_list,
+    for_each_element, stiffening_ratio,
 };
 use super::relative_motion::{Reference, RelativeMotion};
 use crate::model::{Model, NodeRef, Vec3};
@@ -107,25 +107,7 @@ impl DiscFamily {
 }
 
 impl ElementFamily for DiscFamily {
-    fn name(&self) -> &'static str {
-        "disc"
-    }
-
-    fn prefix(&self) -> &'static str {
-        "DS"
-    }
-
-    fn len(&self) -> usize {
-        self.elements.len()
-    }
-
-    fn id(&self, i: usize) -> u32 {
-        self.elements[i].id
-    }
-
-    fn points(&self, i: usize) -> &[usize] {
-        &self.elements[i].points
-    }
+    element_list!("disc", "DS", elements);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         let curves = k.curves;

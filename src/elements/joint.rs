@@ -16,7 +16,7 @@
 
 use super::family::{
     Channel, ElementFamily, End, EndTangent, Kinematics, Matrix12, Quantity, Tangent, channel,
-    for_each_element,
+    element_list, for_each_element,
 };
 use super::joint_terms::{TangentPair, TermOut, alignment, dot, perpendicular, point};
 use crate::model::{JointKind, Mat3, Model, NodeRef, Vec3};
@@ -168,21 +168,7 @@ fn evaluate_joint(
 }
 
 impl ElementFamily for JointFamily {
-    fn name(&self) -> &'static str {
-        "joint"
-    }
-    fn prefix(&self) -> &'static str {
-        "JT"
-    }
-    fn len(&self) -> usize {
-        self.elements.len()
-    }
-    fn id(&self, i: usize) -> u32 {
-        self.elements[i].id
-    }
-    fn points(&self, i: usize) -> &[usize] {
-        &self.elements[i].points
-    }
+    element_list!("joint", "JT", elements);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         let power = for_each_element(k.parallel, &self.elements, &mut self.out, |_, j, out| {

@@ -16,7 +16,7 @@
 
 use super::family::{
     Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
-    channel, for_each_element,
+    channel, element_list, for_each_element,
 };
 use super::muscle::{LinearMuscle, MuscleState, MuscleUpdate};
 use crate::model::{Curve, Model, NodeRef, TimeFunction, Vec3};
@@ -128,21 +128,7 @@ fn evaluate_muscle(k: &Kinematics, m: &Element, committed: &Committed, out: &mut
 }
 
 impl ElementFamily for MuscleFamily {
-    fn name(&self) -> &'static str {
-        "muscle"
-    }
-    fn prefix(&self) -> &'static str {
-        "MU"
-    }
-    fn len(&self) -> usize {
-        self.elements.len()
-    }
-    fn id(&self, i: usize) -> u32 {
-        self.elements[i].id
-    }
-    fn points(&self, i: usize) -> &[usize] {
-        &self.elements[i].points
-    }
+    element_list!("muscle", "MU", elements);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         let committed = &self.committed;

@@ -20,7 +20,7 @@ use super::beam::dual::{Dual, Real};
 use super::contact_law::{ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy};
 use super::family::{
     Channel, ElementFamily, EndTangent, Kinematics, Matrix12, Quantity, Tangent, axial_tangent,
-    channel, for_each_element,
+    channel, element_list, for_each_element,
 };
 use super::surface_patch::Patch;
 use crate::model::{Curve, Model, NodeRef, PenetrationLaw, Vec3};
@@ -267,21 +267,7 @@ fn measures(pair: &Pair, out: &PairOut) -> [f64; 2] {
 }
 
 impl ElementFamily for SurfaceFamily {
-    fn name(&self) -> &'static str {
-        "surface"
-    }
-    fn prefix(&self) -> &'static str {
-        "SF"
-    }
-    fn len(&self) -> usize {
-        self.pairs.len()
-    }
-    fn id(&self, i: usize) -> u32 {
-        self.pairs[i].id
-    }
-    fn points(&self, i: usize) -> &[usize] {
-        &self.pairs[i].points
-    }
+    element_list!("surface", "SF", pairs);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         let (patches, committed) = (&self.patches, &self.committed);

@@ -12,7 +12,7 @@
 
 use super::family::{
     Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
-    channel, for_each_element,
+    channel, element_list, for_each_element,
 };
 use super::three_parameter::{ThreeParameterSolid, ThreeParameterState};
 use crate::model::{Model, NodeRef, Vec3};
@@ -112,21 +112,7 @@ fn evaluate_link(
 }
 
 impl ElementFamily for ViscoelasticLinkFamily {
-    fn name(&self) -> &'static str {
-        "solid3"
-    }
-    fn prefix(&self) -> &'static str {
-        "VL"
-    }
-    fn len(&self) -> usize {
-        self.links.len()
-    }
-    fn id(&self, i: usize) -> u32 {
-        self.links[i].id
-    }
-    fn points(&self, i: usize) -> &[usize] {
-        &self.links[i].points
-    }
+    element_list!("solid3", "VL", links);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         let committed = &self.committed;

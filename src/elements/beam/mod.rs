@@ -32,7 +32,7 @@ pub use section::{SparseStiffness, local_stiffness, shear_ratio};
 
 use super::family::{
     Channel, ElementFamily, End, EndLoads, EndTangent, Kinematics, Quantity, Tangent, channel,
-    for_each_element,
+    element_list, for_each_element,
 };
 use crate::model::{Beam, Mat3, Model, NodeRef, SectionOrientation, Vec3};
 use dual::Dual;
@@ -245,25 +245,7 @@ const CHANNELS: [Channel; 15] = [
 ];
 
 impl ElementFamily for BeamFamily {
-    fn name(&self) -> &'static str {
-        "beam"
-    }
-
-    fn prefix(&self) -> &'static str {
-        "BM"
-    }
-
-    fn len(&self) -> usize {
-        self.elements.len()
-    }
-
-    fn id(&self, i: usize) -> u32 {
-        self.elements[i].id
-    }
-
-    fn points(&self, i: usize) -> &[usize] {
-        &self.elements[i].points
-    }
+    element_list!("beam", "BM", elements);
 
     fn evaluate(&mut self, k: &Kinematics) -> f64 {
         for_each_element(k.parallel, &self.elements, &mut self.outs, |_, e, o| {
