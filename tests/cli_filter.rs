@@ -24,8 +24,8 @@ fn scratch(name: &str) -> PathBuf {
 
 fn nbdl_t1z(dir: &Path) -> PathBuf {
     // A copy of ../shared/data/nbdl_15g_frontal's file (a clean clone has no ../shared).
-    let src = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/reference/NBDL_15gFrontal_T1ZAccel.csv");
+    let src =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/reference/NBDL_15gFrontal_T1ZAccel.csv");
     let to = dir.join("T1ZAccel.csv");
     std::fs::copy(&src, &to).unwrap();
     to

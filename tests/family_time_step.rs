@@ -136,7 +136,7 @@ fn coupled_spring_chain_is_stable_below_the_system_estimate_and_not_above() {
 /// their deflection, and the step taken at 0.9 of the estimate at rest went unstable
 /// between two regular re-estimates (element_chain(8, Disc) created 2e18 J at
 /// t = 0.1 s). The run now re-estimates as soon as an element has stiffened by
-/// `STIFFENING_RECHECK` since the last estimate.
+/// `StepPolicy::stiffening_recheck` since the last estimate.
 #[test]
 fn disc_chain_that_stiffens_keeps_a_stable_step() {
     let mut model = hsm::builder::element_chain(8, hsm::builder::ElementKind::Disc);

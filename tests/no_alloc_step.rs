@@ -83,7 +83,7 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
     let n = probe.at_finish - probe.at_first_record.unwrap();
     assert_eq!(n, 0, "the run loop allocated {n} times");
     // The same with every element family (their evaluation, commit, outputs, and the
-    // tangents the step re-estimate takes every RECHECK_EVERY steps).
+    // tangents the step re-estimate takes every StepPolicy::recheck_every steps).
     let model = hsm::builder::element_chain(4, hsm::builder::ElementKind::All);
     let mut probe = Probe {
         at_first_record: None,

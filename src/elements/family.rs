@@ -232,7 +232,7 @@ pub trait ElementFamily: Send + Sync {
     /// The largest ratio, over the family's elements, of an element's current stiffness
     /// to its stiffness when `mark_stiffness` was last called (1 for a family whose
     /// stiffness does not change with its state). The run re-estimates the critical step
-    /// as soon as this passes `solver::run::STIFFENING_RECHECK`, so an element that
+    /// as soon as this passes `StepPolicy::stiffening_recheck` (solver::step_policy), so an element that
     /// stiffens with its deflection (a disc's quadratic fits) never outgrows the step
     /// between the regular re-estimates.
     fn stiffening(&self) -> f64 {

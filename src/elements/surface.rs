@@ -13,7 +13,7 @@
 //! Tangent: exact (dual numbers through the same kernel) while a pair carries force,
 //! zero while it carries none (open, beside the patch, or clipped). A contact that
 //! closes raises `stiffening` to infinity (its stiffness from zero), so the run
-//! re-estimates the critical step within `solver::run::STIFFENING_EVERY` steps
+//! re-estimates the critical step within `StepPolicy::stiffening_every` steps (solver::step_policy)
 //! (docs/theory.md, section 17).
 
 use super::beam::dual::{Dual, Real};

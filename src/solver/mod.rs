@@ -6,7 +6,9 @@ pub mod central_difference;
 pub mod cross_sections;
 pub mod dof;
 pub mod dormand_prince;
+pub mod driver;
 pub mod evaluator;
+pub mod explicit;
 pub mod linearised;
 pub mod modal;
 pub mod newmark;
@@ -17,6 +19,7 @@ pub mod run;
 pub mod runge_kutta;
 pub mod schedule;
 pub mod statics;
+pub mod step_policy;
 pub mod timestep;
 
 pub use assembly::{Assembly, Configuration};

@@ -14,14 +14,14 @@
 
 use super::body_dynamics::{angular_acceleration, load_power};
 use super::dof::{DofMode, dof_modes};
+use super::driver::{Failure, Integrator};
 use super::evaluator::Evaluator;
 use super::linearised::{Linearised, free_dofs};
 use super::report::{Reported, Reporter};
-use super::run::RunError;
 use super::statics::model_length;
+use super::step_policy::StepControl;
 use crate::model::{ImplicitRequest, Mat3, Model, MotionKind, Vec3};
-use crate::output::ResultSink;
-use crate::state::{Due, State, Termination};
+use crate::state::State;
 use nalgebra::{DMatrix, DVector, UnitQuaternion};
 
 /// Iterations of each step, for the report.
@@ -73,95 +73,139 @@ impl Newmark {
     }
 }
 
-/// Runs the implicit integration of `model` from 0 to its end time with its DT,
-/// writing states to `sink` on the output schedules of the deck.
-pub fn run_implicit(
-    model: &Model,
-    request: &ImplicitRequest,
-    sink: &mut dyn ResultSink,
-    progress: &mut dyn FnMut(u64, u64),
-) -> Result<(ImplicitStats, State), RunError> {
-    let summary = super::summary(model);
-    let h = model.solution.dt.unwrap_or(summary.time_step.used);
-    let nb = model.bodies.len();
-    let modes = dof_modes(model);
-    let dofs = free_dofs(model);
-    let length = model_length(model);
-    let (mut cd, start) = Evaluator::start(model, h);
-    let mut reporter = Reporter::new(model, start.energy0);
-    let mut state = cd.asm.new_state();
-    let inertia: Vec<Mat3> = model.bodies.iter().map(|b| b.inertia).collect();
-    let mass: Vec<f64> = model.bodies.iter().map(|b| b.mass).collect();
+/// The implicit integration of a model from 0 to its end time with its DT, as an
+/// `Integrator` for the driver.
+pub struct Implicit<'m> {
+    model: &'m Model,
+    request: ImplicitRequest,
+    ev: Evaluator<'m>,
+    reporter: Reporter,
+    dofs: Vec<super::linearised::BodyDof>,
+    modes: Vec<[DofMode; 6]>,
+    mass: Vec<f64>,
+    inertia: Vec<Mat3>,
+    length: f64,
+    h: f64,
+    steps: u64,
+    /// Steps done and the time of the current state.
+    step: u64,
+    t: f64,
+    now: Motion,
+    next: Motion,
+    work: [f64; 3],
+    power: [f64; 3],
+    stats: ImplicitStats,
+    /// The (step, time) of a step that failed: its trial motion is what is reported.
+    failed: Option<(u64, f64)>,
+}
 
-    // t = 0: the explicit solver's start gives the initial accelerations.
-    let mut now = Motion {
-        u: vec![Vec3::zeros(); nb],
-        v: start.v.clone(),
-        a: start.a.clone(),
-        r: vec![UnitQuaternion::identity(); nb],
-        w: start.omega.clone(),
-        alpha: vec![Vec3::zeros(); nb],
-    };
-    for b in 0..nb {
-        // alpha = J^-1 (M - w x J w) on free rotations; prescribed from their functions.
-        let free: [bool; 3] = std::array::from_fn(|d| modes[b][3 + d].is_free());
-        let known = Vec3::from_fn(|d, _| match modes[b][3 + d] {
-            DofMode::Prescribed {
-                kind: MotionKind::Acceleration,
-                function,
-            } => function.eval(&model.curves, 0.0),
-            _ => 0.0,
-        });
-        now.alpha[b] = angular_acceleration(&inertia[b], &now.w[b], &cd.asm.moment[b], known, free);
-    }
-    let ctx = Context {
-        model,
-        request,
-        dofs: &dofs,
-        modes: &modes,
-        mass: &mass,
-        inertia: &inertia,
-        length,
-    };
-    let mut work = [0.0f64; 3];
-    let mut power = powers(&ctx, &cd, &now, 0.0);
-
-    sink.begin(model, &summary)?;
-    let sol = &model.solution;
-    let steps = super::run::steps_for(sol.end_time, h);
-    let mut stats = ImplicitStats::default();
-    let every = |interval: f64| ((interval / h).round() as u64).max(1);
-    let (csv_every, print_every, plot_every) = (
-        every(sol.output_interval),
-        every(sol.print_interval),
-        every(sol.plot_interval),
-    );
-    reporter.fill(
-        &cd.asm,
-        &cd.pose,
-        &Reported {
+impl<'m> Implicit<'m> {
+    pub fn new(
+        model: &'m Model,
+        request: &ImplicitRequest,
+        summary: &crate::state::Summary,
+    ) -> Self {
+        let h = model.solution.dt.unwrap_or(summary.time_step.used);
+        let nb = model.bodies.len();
+        let modes = dof_modes(model);
+        let (ev, start) = Evaluator::start(model, h);
+        let reporter = Reporter::new(model, start.energy0);
+        let inertia: Vec<Mat3> = model.bodies.iter().map(|b| b.inertia).collect();
+        let mass: Vec<f64> = model.bodies.iter().map(|b| b.mass).collect();
+        // t = 0: the explicit solver's start gives the initial accelerations.
+        let mut now = Motion {
+            u: vec![Vec3::zeros(); nb],
+            v: start.v.clone(),
+            a: start.a.clone(),
+            r: vec![UnitQuaternion::identity(); nb],
+            w: start.omega.clone(),
+            alpha: vec![Vec3::zeros(); nb],
+        };
+        for b in 0..nb {
+            // alpha = J^-1 (M - w x J w) on free rotations; prescribed from their functions.
+            let free: [bool; 3] = std::array::from_fn(|d| modes[b][3 + d].is_free());
+            let known = Vec3::from_fn(|d, _| match modes[b][3 + d] {
+                DofMode::Prescribed {
+                    kind: MotionKind::Acceleration,
+                    function,
+                } => function.eval(&model.curves, 0.0),
+                _ => 0.0,
+            });
+            now.alpha[b] =
+                angular_acceleration(&inertia[b], &now.w[b], &ev.asm.moment[b], known, free);
+        }
+        let mut s = Implicit {
+            model,
+            request: *request,
+            reporter,
+            dofs: free_dofs(model),
+            length: model_length(model),
+            h,
+            steps: super::run::steps_for(model.solution.end_time, h),
             step: 0,
-            time: 0.0,
-            acceleration: &now.a,
-            alpha: &now.alpha,
-            work,
-        },
-        &mut state,
-    );
-    sink.record(
-        &state,
-        Due {
-            csv: true,
-            print: true,
-            plot: true,
-        },
-    )?;
-    let mut next = now.clone();
-    for step in 1..=steps {
-        let t1 = (step as f64 * h).min(sol.end_time);
-        let t0 = (step - 1) as f64 * h;
-        // The step, or, when Newton's method finds no solution, halves of it (down to
-        // 1/2^MAX_CUTS of DT): a large rotation increment may have no nearby solution.
+            t: 0.0,
+            next: now.clone(),
+            now,
+            work: [0.0; 3],
+            power: [0.0; 3],
+            stats: ImplicitStats::default(),
+            failed: None,
+            ev,
+            modes,
+            mass,
+            inertia,
+        };
+        s.power = powers(&s.context(), &s.ev, &s.now, 0.0);
+        s
+    }
+
+    fn context(&self) -> Context<'_> {
+        Context {
+            model: self.model,
+            request: &self.request,
+            dofs: &self.dofs,
+            modes: &self.modes,
+            mass: &self.mass,
+            inertia: &self.inertia,
+            length: self.length,
+        }
+    }
+}
+
+impl Integrator for Implicit<'_> {
+    fn new_state(&self) -> State {
+        self.ev.asm.new_state()
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+
+    fn finished(&self) -> bool {
+        self.step == self.steps
+    }
+
+    fn due_tolerance(&self) -> f64 {
+        1e-9 * self.h
+    }
+
+    /// One step of DT, or, when Newton's method finds no solution, halves of it (down
+    /// to 1/2^MAX_CUTS of DT): a large rotation increment may have no nearby solution.
+    fn advance(&mut self, _until: f64) -> Result<(), Failure> {
+        let step = self.step + 1;
+        let end = self.model.solution.end_time;
+        let t1 = (step as f64 * self.h).min(end);
+        let t0 = (step - 1) as f64 * self.h;
+        let ctx = Context {
+            model: self.model,
+            request: &self.request,
+            dofs: &self.dofs,
+            modes: &self.modes,
+            mass: &self.mass,
+            inertia: &self.inertia,
+            length: self.length,
+        };
+        let request = &self.request;
         let mut pieces = 1u64;
         let mut done = 0u64;
         while done < pieces {
@@ -172,26 +216,26 @@ pub fn run_implicit(
                 gamma: request.gamma,
                 h: hs,
             };
-            match solve_step(&ctx, &mut cd, &now, &mut next, &nm, ts) {
+            match solve_step(&ctx, &mut self.ev, &self.now, &mut self.next, &nm, ts) {
                 Ok((iterations, relative)) => {
-                    cd.asm.commit();
-                    stats.iterations += iterations as u64;
-                    stats.most_iterations = stats.most_iterations.max(iterations);
-                    stats.worst_residual = stats.worst_residual.max(relative);
+                    self.ev.asm.commit();
+                    self.stats.iterations += iterations as u64;
+                    self.stats.most_iterations = self.stats.most_iterations.max(iterations);
+                    self.stats.worst_residual = self.stats.worst_residual.max(relative);
                     // Energy terms by the trapezoidal rule over the (sub)step.
-                    let p1 = powers(&ctx, &cd, &next, ts);
-                    for k in 0..3 {
-                        work[k] += 0.5 * hs * (power[k] + p1[k]);
+                    let p1 = powers(&ctx, &self.ev, &self.next, ts);
+                    for ((w, p0), p1) in self.work.iter_mut().zip(&self.power).zip(&p1) {
+                        *w += 0.5 * hs * (p0 + p1);
                     }
-                    power = p1;
-                    std::mem::swap(&mut now, &mut next);
+                    self.power = p1;
+                    std::mem::swap(&mut self.now, &mut self.next);
                     done += 1;
                 }
                 Err(why) if pieces < 1 << MAX_CUTS && why.is_none() => {
                     // Redo what is left of the step in twice as many pieces.
                     pieces *= 2;
                     done *= 2;
-                    stats.cuts += 1;
+                    self.stats.cuts += 1;
                 }
                 Err(why) => {
                     let message = why.unwrap_or_else(|| {
@@ -202,50 +246,56 @@ pub fn run_implicit(
                             1u64 << MAX_CUTS
                         )
                     });
-                    reporter.fill(
-                        &cd.asm,
-                        &cd.pose,
-                        &Reported {
-                            step,
-                            time: ts,
-                            acceleration: &next.a,
-                            alpha: &next.alpha,
-                            work,
-                        },
-                        &mut state,
-                    );
-                    sink.finish(&state, &Termination::Failed(message.clone()))?;
-                    return Err(RunError::Static(message));
+                    self.failed = Some((step, ts));
+                    return Err(Failure::NoSolution(message));
                 }
             }
         }
-        stats.steps = step;
-        let last = step == steps;
-        let due = Due {
-            csv: last || step.is_multiple_of(csv_every),
-            print: last || step.is_multiple_of(print_every),
-            plot: last || step.is_multiple_of(plot_every),
-        };
-        if due.csv || due.print || due.plot {
-            reporter.fill(
-                &cd.asm,
-                &cd.pose,
-                &Reported {
-                    step,
-                    time: t1,
-                    acceleration: &now.a,
-                    alpha: &now.alpha,
-                    work,
-                },
-                &mut state,
-            );
-            sink.record(&state, due)?;
-        }
-        progress(step, steps);
+        self.step = step;
+        self.stats.steps = step;
+        self.t = t1;
+        Ok(())
     }
-    sink.solution_report(&summary_line(&stats, request, h))?;
-    sink.finish(&state, &Termination::Normal)?;
-    Ok((stats, state))
+
+    fn fill_state(&mut self, state: &mut State) {
+        let (step, time, m) = match self.failed {
+            Some((step, ts)) => (step, ts, &self.next),
+            None => (self.step, self.t, &self.now),
+        };
+        let reported = Reported {
+            step,
+            time,
+            acceleration: &m.a,
+            alpha: &m.alpha,
+            work: self.work,
+        };
+        self.reporter
+            .fill(&self.ev.asm, &self.ev.pose, &reported, state);
+    }
+
+    fn progress(&self) -> (u64, u64) {
+        (self.step, self.steps)
+    }
+
+    fn report(&self) -> (StepControl, String) {
+        (
+            StepControl::fixed(self.h),
+            summary_line(&self.stats, &self.request, self.h),
+        )
+    }
+}
+
+/// Runs the mode through the driver into `sink`: its statistics and the last state.
+pub fn run_implicit(
+    model: &Model,
+    request: &ImplicitRequest,
+    sink: &mut dyn crate::output::ResultSink,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<(ImplicitStats, State), super::RunError> {
+    let summary = super::summary(model);
+    let mut integrator = Implicit::new(model, request, &summary);
+    let report = super::driver::drive(model, summary, &mut integrator, sink, progress)?;
+    Ok((integrator.stats, report.state))
 }
 
 /// What an implicit run did, in a line (the listing's termination section, stderr).

@@ -18,14 +18,13 @@
 use super::body_dynamics::{angular_acceleration, load_power};
 use super::dof::{DofMode, dof_modes};
 use super::dormand_prince::{DormandPrince, step_factor};
+use super::driver::{Failure, Integrator};
 use super::evaluator::Evaluator;
 use super::report::{Reported, Reporter};
-use super::run::RunError;
-use super::schedule::Schedule;
 use super::statics::model_length;
+use super::step_policy::StepControl;
 use crate::model::{Mat3, Model, MotionKind, RungeKuttaRequest, TimeFunction, Vec3};
-use crate::output::ResultSink;
-use crate::state::{Due, State, Termination};
+use crate::state::State;
 use nalgebra::UnitQuaternion;
 
 /// Components of y per body.
@@ -271,165 +270,218 @@ pub fn error_scales(model: &Model) -> [f64; 4] {
 }
 
 /// Runs the Runge-Kutta integration of `model` from 0 to its end time, writing states to
-/// `sink` at the deck's output, print and plot instants.
+/// The Dormand-Prince 5(4) integration of a model from 0 to its end time, as an
+/// `Integrator` for the driver: its steps land on the output instants the driver gives.
+pub struct RungeKutta<'m> {
+    request: RungeKuttaRequest,
+    ev: Evaluator<'m>,
+    reporter: Reporter,
+    sys: Bodies<'m>,
+    dp: DormandPrince,
+    y: Vec<f64>,
+    floors: Vec<f64>,
+    dt_max: f64,
+    dt_min: f64,
+    end: f64,
+    t: f64,
+    h: f64,
+    /// The last accepted step (the round-off allowed at its landing).
+    last_step: f64,
+    rejected_last: bool,
+    previous_err: f64,
+    stats: RkStats,
+}
+
+impl<'m> RungeKutta<'m> {
+    pub fn new(
+        model: &'m Model,
+        request: &RungeKuttaRequest,
+        summary: &crate::state::Summary,
+    ) -> Self {
+        let sol = &model.solution;
+        let end = sol.end_time;
+        let nb = model.bodies.len();
+        let (mut ev, start) = Evaluator::start(model, summary.time_step.used);
+        let reporter = Reporter::new(model, start.energy0);
+        let mut sys = Bodies {
+            model,
+            modes: dof_modes(model),
+            mass: model.bodies.iter().map(|b| b.mass).collect(),
+            inertia: model.bodies.iter().map(|b| b.inertia).collect(),
+            base: vec![UnitQuaternion::identity(); nb],
+            t_step: 0.0,
+            u: vec![Vec3::zeros(); nb],
+            r: vec![UnitQuaternion::identity(); nb],
+            v: start.v.clone(),
+            w: start.omega.clone(),
+            a: vec![Vec3::zeros(); nb],
+            alpha: vec![Vec3::zeros(); nb],
+            delta1: 1e-7 * end,
+            delta2: 1e-4 * end,
+        };
+        let n = PER_BODY * nb + WORK;
+        let mut y = vec![0.0; n];
+        for b in 0..nb {
+            for d in 0..3 {
+                y[PER_BODY * b + 6 + d] = start.v[b][d];
+                y[PER_BODY * b + 9 + d] = start.omega[b][d];
+            }
+        }
+        let rtol = request.rtol;
+        let floors = sys.floors(request.atol.unwrap_or(rtol), error_scales(model));
+        let dt_max = request.dt_max.unwrap_or(sol.output_interval).min(end);
+        let dt_min = request.dt_min.unwrap_or(1e-10 * end);
+        let mut dp = DormandPrince::new(n);
+        sys.derivative(&mut ev, 0.0, 0.0, &mut y, &mut dp.k[0]);
+        RungeKutta {
+            request: *request,
+            ev,
+            reporter,
+            sys,
+            dp,
+            y,
+            floors,
+            dt_max,
+            dt_min,
+            end,
+            t: 0.0,
+            h: dt_max,
+            last_step: dt_max,
+            rejected_last: false,
+            previous_err: 1e-4,
+            stats: RkStats {
+                evaluations: 1,
+                smallest: f64::INFINITY,
+                largest: 0.0,
+                ..RkStats::default()
+            },
+        }
+    }
+}
+
+impl Integrator for RungeKutta<'_> {
+    fn new_state(&self) -> State {
+        self.ev.asm.new_state()
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+
+    fn finished(&self) -> bool {
+        self.t >= self.end * (1.0 - 1e-12)
+    }
+
+    fn due_tolerance(&self) -> f64 {
+        1e-9 * self.last_step
+    }
+
+    /// Attempts steps until one is accepted (a rejected one is retried smaller).
+    fn advance(&mut self, target: f64) -> Result<(), Failure> {
+        let rtol = self.request.rtol;
+        let nb = self.sys.modes.len();
+        loop {
+            let t = self.t;
+            // Land on the next instant; stretch up to 10 % rather than leave a sliver.
+            let (step, landing) = if target - t <= 1.1 * self.h {
+                (target - t, true)
+            } else {
+                (self.h, false)
+            };
+            self.sys.t_step = t;
+            let (sys, ev) = (&mut self.sys, &mut self.ev);
+            let err = self
+                .dp
+                .attempt(t, step, &self.y, rtol, &self.floors, |ts, dt, ys, k| {
+                    sys.derivative(ev, ts, dt, ys, k)
+                });
+            self.stats.evaluations += 6;
+            let factor = step_factor(err, self.previous_err, self.rejected_last);
+            // A NaN error (a non-finite state) is a rejection too.
+            if err.is_nan() || err > 1.0 {
+                self.stats.rejected += 1;
+                self.rejected_last = true;
+                self.h = step * factor;
+                if self.h < self.dt_min || !err.is_finite() {
+                    return Err(Failure::Unstable(format!(
+                        "Runge-Kutta step at t = {t:.6e} fell to {:.3e}, below DTMIN = {:.3e} (error norm {err:.3e} at RTOL {rtol:.1e}): the motion is too fast or stiff for the tolerance; raise RTOL, lower DTMIN, or use MODE EXPLICIT",
+                        self.h, self.dt_min
+                    )));
+                }
+                continue;
+            }
+            // Accepted: the families' states of the last stage, the chart moved to R_{n+1}.
+            self.ev.asm.commit();
+            self.y.copy_from_slice(&self.dp.y_new);
+            self.dp.accept();
+            for b in 0..nb {
+                let s = PER_BODY * b;
+                self.sys.base[b] = self.sys.r[b];
+                for d in 0..3 {
+                    self.y[s + 3 + d] = 0.0;
+                    self.dp.k[0][s + 3 + d] = self.y[s + 9 + d];
+                }
+            }
+            self.t = if landing { target } else { t + step };
+            self.stats.accepted += 1;
+            self.stats.smallest = self.stats.smallest.min(step);
+            self.stats.largest = self.stats.largest.max(step);
+            // A landing step was cut to the instant: do not let it shrink the next one.
+            let proposed = (step * factor).min(self.dt_max);
+            self.h = if landing {
+                proposed.max(self.h.min(self.dt_max))
+            } else {
+                proposed
+            };
+            self.rejected_last = false;
+            self.previous_err = err;
+            self.last_step = step;
+            return Ok(());
+        }
+    }
+
+    fn fill_state(&mut self, state: &mut State) {
+        let n = self.y.len();
+        let mut work = [0.0; 3];
+        work.copy_from_slice(&self.y[n - WORK..]);
+        let reported = Reported {
+            step: self.stats.accepted,
+            time: self.t,
+            acceleration: &self.sys.a,
+            alpha: &self.sys.alpha,
+            work,
+        };
+        self.reporter
+            .fill(&self.ev.asm, &self.ev.pose, &reported, state);
+    }
+
+    fn progress(&self) -> (u64, u64) {
+        ((1000.0 * self.t / self.end) as u64, 1000)
+    }
+
+    fn report(&self) -> (StepControl, String) {
+        (
+            StepControl {
+                changes: self.stats.accepted as u32,
+                smallest: self.stats.smallest,
+                largest: self.stats.largest,
+            },
+            summary_line(&self.stats, &self.request),
+        )
+    }
+}
+
+/// Runs the mode through the driver into `sink`: its statistics and the last state.
 pub fn run_runge_kutta(
     model: &Model,
     request: &RungeKuttaRequest,
-    sink: &mut dyn ResultSink,
+    sink: &mut dyn crate::output::ResultSink,
     progress: &mut dyn FnMut(u64, u64),
-) -> Result<(RkStats, State), RunError> {
+) -> Result<(RkStats, State), super::RunError> {
     let summary = super::summary(model);
-    let sol = &model.solution;
-    let end = sol.end_time;
-    let nb = model.bodies.len();
-    let (mut cd, start) = Evaluator::start(model, summary.time_step.used);
-    let mut reporter = Reporter::new(model, start.energy0);
-    let mut state = cd.asm.new_state();
-    let mut sys = Bodies {
-        model,
-        modes: dof_modes(model),
-        mass: model.bodies.iter().map(|b| b.mass).collect(),
-        inertia: model.bodies.iter().map(|b| b.inertia).collect(),
-        base: vec![UnitQuaternion::identity(); nb],
-        t_step: 0.0,
-        u: vec![Vec3::zeros(); nb],
-        r: vec![UnitQuaternion::identity(); nb],
-        v: start.v.clone(),
-        w: start.omega.clone(),
-        a: vec![Vec3::zeros(); nb],
-        alpha: vec![Vec3::zeros(); nb],
-        delta1: 1e-7 * end,
-        delta2: 1e-4 * end,
-    };
-    let n = PER_BODY * nb + WORK;
-    let mut y = vec![0.0; n];
-    for b in 0..nb {
-        for d in 0..3 {
-            y[PER_BODY * b + 6 + d] = start.v[b][d];
-            y[PER_BODY * b + 9 + d] = start.omega[b][d];
-        }
-    }
-    let rtol = request.rtol;
-    let floors = sys.floors(request.atol.unwrap_or(rtol), error_scales(model));
-    let dt_max = request.dt_max.unwrap_or(sol.output_interval).min(end);
-    let dt_min = request.dt_min.unwrap_or(1e-10 * end);
-    let mut dp = DormandPrince::new(n);
-    sys.derivative(&mut cd, 0.0, 0.0, &mut y, &mut dp.k[0]);
-    let mut stats = RkStats {
-        evaluations: 1,
-        smallest: f64::INFINITY,
-        largest: 0.0,
-        ..RkStats::default()
-    };
-    sink.begin(model, &summary)?;
-    let mut work = [0.0; 3];
-    let mut report = |cd: &mut Evaluator,
-                      sys: &Bodies,
-                      state: &mut State,
-                      step: u64,
-                      t: f64,
-                      y: &[f64],
-                      work: &mut [f64; 3]| {
-        work.copy_from_slice(&y[n - WORK..]);
-        let reported = Reported {
-            step,
-            time: t,
-            acceleration: &sys.a,
-            alpha: &sys.alpha,
-            work: *work,
-        };
-        reporter.fill(&cd.asm, &cd.pose, &reported, state);
-    };
-    report(&mut cd, &sys, &mut state, 0, 0.0, &y, &mut work);
-    let all = Due {
-        csv: true,
-        print: true,
-        plot: true,
-    };
-    sink.record(&state, all)?;
-    let mut schedules = [sol.output_interval, sol.print_interval, sol.plot_interval]
-        .map(|interval| Schedule::new(interval, 1));
-    let mut t = 0.0;
-    let mut h = dt_max;
-    let mut rejected_last = false;
-    let mut previous_err = 1e-4;
-    while t < end * (1.0 - 1e-12) {
-        let target = schedules
-            .iter()
-            .map(Schedule::next_time)
-            .fold(end, f64::min);
-        // Land on the next instant; stretch up to 10 % rather than leave a sliver.
-        let (step, landing) = if target - t <= 1.1 * h {
-            (target - t, true)
-        } else {
-            (h, false)
-        };
-        sys.t_step = t;
-        let err = dp.attempt(t, step, &y, rtol, &floors, |ts, dt, ys, k| {
-            sys.derivative(&mut cd, ts, dt, ys, k)
-        });
-        stats.evaluations += 6;
-        let factor = step_factor(err, previous_err, rejected_last);
-        // A NaN error (a non-finite state) is a rejection too.
-        if err.is_nan() || err > 1.0 {
-            stats.rejected += 1;
-            rejected_last = true;
-            h = step * factor;
-            if h < dt_min || !err.is_finite() {
-                let message = format!(
-                    "Runge-Kutta step at t = {t:.6e} fell to {h:.3e}, below DTMIN = {dt_min:.3e} (error norm {err:.3e} at RTOL {rtol:.1e}): the motion is too fast or stiff for the tolerance; raise RTOL, lower DTMIN, or use MODE EXPLICIT"
-                );
-                report(&mut cd, &sys, &mut state, stats.accepted, t, &y, &mut work);
-                sink.finish(&state, &Termination::Failed(message.clone()))?;
-                return Err(RunError::Unstable(message));
-            }
-            continue;
-        }
-        // Accepted: the families' states of the last stage, the chart moved to R_{n+1}.
-        cd.asm.commit();
-        y.copy_from_slice(&dp.y_new);
-        dp.accept();
-        for b in 0..nb {
-            let s = PER_BODY * b;
-            sys.base[b] = sys.r[b];
-            for d in 0..3 {
-                y[s + 3 + d] = 0.0;
-                dp.k[0][s + 3 + d] = y[s + 9 + d];
-            }
-        }
-        t = if landing { target } else { t + step };
-        stats.accepted += 1;
-        stats.smallest = stats.smallest.min(step);
-        stats.largest = stats.largest.max(step);
-        // A landing step was cut to the instant: do not let it shrink the next one.
-        let proposed = (step * factor).min(dt_max);
-        h = if landing {
-            proposed.max(h.min(dt_max))
-        } else {
-            proposed
-        };
-        rejected_last = false;
-        previous_err = err;
-        let tiny = 1e-9 * step;
-        let last = t >= end * (1.0 - 1e-12);
-        let mut due = Due {
-            csv: schedules[0].due(t, tiny),
-            print: schedules[1].due(t, tiny),
-            plot: schedules[2].due(t, tiny),
-        };
-        if last {
-            due = all;
-        }
-        if due.csv || due.print || due.plot {
-            report(&mut cd, &sys, &mut state, stats.accepted, t, &y, &mut work);
-            sink.record(&state, due)?;
-        }
-        progress((1000.0 * t / end) as u64, 1000);
-    }
-    report(&mut cd, &sys, &mut state, stats.accepted, t, &y, &mut work);
-    sink.solution_report(&summary_line(&stats, request))?;
-    sink.finish(&state, &Termination::Normal)?;
-    Ok((stats, state))
+    let mut integrator = RungeKutta::new(model, request, &summary);
+    let report = super::driver::drive(model, summary, &mut integrator, sink, progress)?;
+    Ok((integrator.stats, report.state))
 }
 
 /// What a Runge-Kutta run did, in a line (the listing's termination section, stderr).

@@ -7,13 +7,13 @@
 //! iterations converge quadratically near the solution) and updates x += dt,
 //! R <- exp(dr) R. Prescribed degrees of freedom are held at their t = 0 values.
 
+use super::driver::{Failure, Integrator};
 use super::evaluator::Evaluator;
 use super::linearised::{BodyDof, Linearised, free_dofs};
 use super::report::{Reported, Reporter};
-use super::run::RunError;
+use super::step_policy::StepControl;
 use crate::model::{Model, StaticRequest, Vec3};
-use crate::output::ResultSink;
-use crate::state::{Due, State, Termination};
+use crate::state::State;
 use nalgebra::{DVector, UnitQuaternion};
 
 /// How one load step converged.
@@ -275,62 +275,120 @@ pub fn equilibrium_by_steps(
         .collect()
 }
 
-/// The static solution mode: `request.steps` load steps from the unloaded model to
-/// the loads at TEND and full gravity, each converged state written to `sink` with
-/// every output due (the unloaded state first). A step that does not converge ends the
-/// solution: the states written so far are kept and `finish` says why.
+/// The static solution mode as an `Integrator`: `request.steps` load steps from the
+/// unloaded model to the loads at TEND and full gravity, each converged state written
+/// with every output due (the unloaded state first). A step that does not converge ends
+/// the solution: the states written so far are kept and the message says why.
+pub struct Static<'m> {
+    model: &'m Model,
+    request: StaticRequest,
+    ev: Evaluator<'m>,
+    reporter: Reporter,
+    config: Configuration,
+    /// Load steps done and the pseudo-time of the current state.
+    step: usize,
+    t: f64,
+    steps: Vec<LoadStep>,
+    dt: f64,
+    /// A static state is at rest (zero accelerations), so its reactions balance the
+    /// element and external loads on the constrained degrees of freedom.
+    rest: Vec<Vec3>,
+}
+
+impl<'m> Static<'m> {
+    pub fn new(model: &'m Model, request: &StaticRequest, summary: &crate::state::Summary) -> Self {
+        let (mut ev, start) = Evaluator::start(model, summary.time_step.used);
+        let config = Configuration::initial(model);
+        ev.impose_configuration(0.0, &config.displacement, &config.rotation);
+        ev.resultants(0.0, 0.0);
+        Static {
+            model,
+            request: *request,
+            reporter: Reporter::new(model, start.energy0),
+            ev,
+            config,
+            step: 0,
+            t: 0.0,
+            steps: vec![],
+            dt: summary.time_step.used,
+            rest: vec![Vec3::zeros(); model.bodies.len()],
+        }
+    }
+}
+
+impl Integrator for Static<'_> {
+    fn new_state(&self) -> State {
+        self.ev.asm.new_state()
+    }
+
+    fn time(&self) -> f64 {
+        self.t
+    }
+
+    fn finished(&self) -> bool {
+        self.step == self.request.steps
+    }
+
+    fn due_tolerance(&self) -> f64 {
+        0.0
+    }
+
+    fn every_state_due(&self) -> bool {
+        true
+    }
+
+    fn advance(&mut self, _until: f64) -> Result<(), Failure> {
+        let i = self.step + 1;
+        let factor = i as f64 / self.request.steps as f64;
+        let t = factor * self.model.solution.end_time;
+        let result = equilibrium(&mut self.ev, &mut self.config, t, factor, &self.request);
+        // The state reported is the one the step ended in, converged or not.
+        self.step = i;
+        self.t = t;
+        match result {
+            Ok(step) => {
+                self.steps.push(step);
+                Ok(())
+            }
+            Err(e) => Err(Failure::NoSolution(e.to_string())),
+        }
+    }
+
+    fn fill_state(&mut self, state: &mut State) {
+        let reported = Reported {
+            step: self.step as u64,
+            time: self.t,
+            acceleration: &self.rest,
+            alpha: &self.rest,
+            work: [0.0; 3],
+        };
+        self.reporter
+            .fill(&self.ev.asm, &self.ev.pose, &reported, state);
+    }
+
+    fn progress(&self) -> (u64, u64) {
+        (self.step as u64, self.request.steps as u64)
+    }
+
+    fn report(&self) -> (StepControl, String) {
+        (
+            StepControl::fixed(self.dt),
+            summary_line(&self.steps, &self.request),
+        )
+    }
+}
+
+/// Runs the mode through the driver into `sink`: its statistics and the last state.
 pub fn run_static(
     model: &Model,
     request: &StaticRequest,
-    sink: &mut dyn ResultSink,
+    sink: &mut dyn crate::output::ResultSink,
     progress: &mut dyn FnMut(u64, u64),
-) -> Result<(Vec<LoadStep>, State), RunError> {
+) -> Result<(Vec<LoadStep>, State), super::RunError> {
     let summary = super::summary(model);
-    let (mut ev, start) = Evaluator::start(model, summary.time_step.used);
-    let mut reporter = Reporter::new(model, start.energy0);
-    let mut state = ev.asm.new_state();
-    let mut config = Configuration::initial(model);
-    let due = Due {
-        csv: true,
-        print: true,
-        plot: true,
-    };
-    // A static state is at rest: its reactions balance the element and external loads
-    // on the constrained degrees of freedom.
-    let rest = vec![Vec3::zeros(); model.bodies.len()];
-    let at_rest = |step: u64, time: f64| Reported {
-        step,
-        time,
-        acceleration: &rest,
-        alpha: &rest,
-        work: [0.0; 3],
-    };
-    sink.begin(model, &summary)?;
-    ev.impose_configuration(0.0, &config.displacement, &config.rotation);
-    ev.resultants(0.0, 0.0);
-    reporter.fill(&ev.asm, &ev.pose, &at_rest(0, 0.0), &mut state);
-    sink.record(&state, due)?;
-    let mut steps = vec![];
-    let n = request.steps;
-    for i in 1..=n {
-        let factor = i as f64 / n as f64;
-        let t = factor * model.solution.end_time;
-        let result = equilibrium(&mut ev, &mut config, t, factor, request);
-        reporter.fill(&ev.asm, &ev.pose, &at_rest(i as u64, t), &mut state);
-        match result {
-            Ok(step) => steps.push(step),
-            Err(e) => {
-                let message = e.to_string();
-                sink.finish(&state, &Termination::Failed(message.clone()))?;
-                return Err(RunError::Static(message));
-            }
-        }
-        sink.record(&state, due)?;
-        progress(i as u64, n as u64);
-    }
-    sink.solution_report(&summary_line(&steps, request))?;
-    sink.finish(&state, &Termination::Normal)?;
-    Ok((steps, state))
+    let mut integrator = Static::new(model, request, &summary);
+    let report = super::driver::drive(model, summary, &mut integrator, sink, progress)?;
+    Ok((integrator.steps.clone(), report.state))
 }
 
 /// What a static solution did, in a line (the listing's termination section, stderr).

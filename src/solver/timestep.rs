@@ -11,7 +11,7 @@
 //! uses comes from the whole model (`Linearisation`): the highest frequency of M^-1 K of
 //! the axial springs linearised about the current geometry, with that mode's own damping
 //! ratio, and the fastest purely viscous rate lambda_max(M^-1 C), both by power iteration
-//! with the Rayleigh quotient. The run re-estimates every `RECHECK_EVERY` steps on the
+//! with the Rayleigh quotient. The run re-estimates every `StepPolicy::recheck_every` steps on the
 //! deformed geometry (large rotations change arms and directions), warm-started from the
 //! last mode shapes and without allocating.
 
@@ -22,9 +22,6 @@ use crate::solver::dof::dof_modes;
 use crate::solver::points::PointSet;
 use crate::state::TimeStepEstimate;
 use nalgebra::{DMatrix, Matrix2, Vector6};
-
-/// Steps between re-estimates of the critical step during a run.
-pub const RECHECK_EVERY: u64 = 100;
 
 /// Stability limit of hsm's scheme for x'' + 2 zeta omega x' + omega^2 x = 0. With the
 /// damper on the half-step velocity, central difference is stable up to

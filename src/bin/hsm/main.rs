@@ -11,7 +11,7 @@ mod run_criteria;
 use clap::{Parser, Subcommand};
 use hsm::deck::{self, Loaded};
 use hsm::model::Model;
-use hsm::output::OutputFolder;
+use hsm::solver::run::{Outcome, run_in_folder};
 use hsm::state::Summary;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -159,35 +159,47 @@ fn stem(deck: &Path) -> String {
 fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> ExitCode {
     let stem = stem(deck);
     let dir = output.unwrap_or_else(|| PathBuf::from(format!("{stem}.out")));
-    if let hsm::model::Analysis::Modal(request) = model.solution.analysis {
-        return modal(deck, &dir, &stem, model, &request);
-    }
-    let mut folder = match OutputFolder::create(&dir, &stem) {
-        Ok(f) => f,
-        Err(e) => {
-            eprintln!("error: cannot create output folder {}: {e}", dir.display());
-            return ExitCode::from(1);
-        }
-    };
     let mut bar = Progress::new(quiet);
     let started = Instant::now();
-    let result = hsm::solver::run(model, &mut folder, &mut |step, steps| {
+    let result = run_in_folder(model, &dir, &stem, &mut |step, steps| {
         bar.update(step, steps)
     });
     bar.finish();
+    let seconds = started.elapsed().as_secs_f64();
     match result {
-        Ok(report) if !report.detail.is_empty() => {
+        Ok(Outcome::Modal { result, files }) => {
+            let lowest: Vec<String> = result
+                .modes
+                .iter()
+                .filter(|m| {
+                    m.eigenvalue.abs()
+                        > 1e-9 * result.modes.last().map_or(0.0, |t| t.eigenvalue.abs())
+                })
+                .take(3)
+                .map(|m| format!("{:.4e}", m.frequency()))
+                .collect();
             eprintln!(
-                "{}: {} to t = {:.6e} in {:.2} s; results in {}",
+                "{}: modal analysis of {} degrees of freedom in {seconds:.2} s; lowest elastic frequencies {} per {}; {} mode plot files; results in {}",
                 deck.display(),
-                report.detail,
-                report.state.time,
-                started.elapsed().as_secs_f64(),
+                result.linearised.len(),
+                lowest.join(", "),
+                model.units.time,
+                files.plots.len(),
                 dir.display()
             );
             ExitCode::SUCCESS
         }
-        Ok(report) => {
+        Ok(Outcome::Integration(report)) if !report.detail.is_empty() => {
+            eprintln!(
+                "{}: {} to t = {:.6e} in {seconds:.2} s; results in {}",
+                deck.display(),
+                report.detail,
+                report.state.time,
+                dir.display()
+            );
+            ExitCode::SUCCESS
+        }
+        Ok(Outcome::Integration(report)) => {
             let e = report.state.energies;
             let sc = report.step_control;
             let steps = if sc.changes == 0 {
@@ -202,69 +214,21 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
                 )
             };
             eprintln!(
-                "{}: {steps} to t = {:.6e} in {:.2} s; energy balance error {:.3e}; results in {}",
+                "{}: {steps} to t = {:.6e} in {seconds:.2} s; energy balance error {:.3e}; results in {}",
                 deck.display(),
                 report.state.time,
-                started.elapsed().as_secs_f64(),
                 e.balance_error,
                 dir.display()
             );
             ExitCode::SUCCESS
         }
+        Err(e) if matches!(model.solution.analysis, hsm::model::Analysis::Modal(_)) => {
+            eprintln!("error: {}: {e}", deck.display());
+            ExitCode::from(1)
+        }
         Err(e) => {
             eprintln!(
                 "error: {e}\nresults written up to the failure are kept in {}",
-                dir.display()
-            );
-            ExitCode::from(1)
-        }
-    }
-}
-
-/// The modal analysis of a deck whose *CONTROL card 3 says MODAL.
-fn modal(
-    deck: &Path,
-    dir: &Path,
-    stem: &str,
-    model: &Model,
-    request: &hsm::model::ModalRequest,
-) -> ExitCode {
-    let started = Instant::now();
-    let result = match hsm::solver::modal::modal_about(model, request.equilibrium.as_ref()) {
-        Ok(r) => r,
-        Err(e) => {
-            eprintln!("error: {}: modal analysis: {e}", deck.display());
-            return ExitCode::from(1);
-        }
-    };
-    let summary = hsm::solver::summary(model);
-    match hsm::output::modal::write_modal(dir, stem, model, &summary, &result, request) {
-        Ok(files) => {
-            let lowest: Vec<String> = result
-                .modes
-                .iter()
-                .filter(|m| {
-                    m.eigenvalue.abs()
-                        > 1e-9 * result.modes.last().map_or(0.0, |t| t.eigenvalue.abs())
-                })
-                .take(3)
-                .map(|m| format!("{:.4e}", m.frequency()))
-                .collect();
-            eprintln!(
-                "{}: modal analysis of {} degrees of freedom in {:.2} s; lowest elastic frequencies {} per {}; {} mode plot files; results in {}",
-                deck.display(),
-                result.linearised.len(),
-                started.elapsed().as_secs_f64(),
-                lowest.join(", "),
-                model.units.time,
-                files.plots.len(),
-                dir.display()
-            );
-            ExitCode::SUCCESS
-        }
-        Err(e) => {
-            eprintln!(
-                "error: cannot write the modal results in {}: {e}",
                 dir.display()
             );
             ExitCode::from(1)
