@@ -11,10 +11,12 @@ mod card;
 mod check;
 mod diagnostic;
 mod groups;
+mod messages;
 pub mod number;
 
 pub use card::KEYWORDS;
-pub use diagnostic::{CODES, DeckErrors, Diagnostic, Severity, remedy};
+pub use diagnostic::{DeckErrors, Diagnostic, Severity};
+pub use messages::{CODES, remedy};
 
 use crate::model::Model;
 use diagnostic::{Loc, Sink};
