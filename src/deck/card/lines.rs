@@ -1,0 +1,260 @@
+//! Deck bytes -> lines -> cards -> sections: comment and blank lines, header
+//! cards opening a group, and every lexical check of a line (tabs, column 80,
+//! non-ASCII and non-UTF-8 text), located to the column.
+
+use super::super::diagnostic::{Loc, Sink};
+use super::keywords::{KEYWORDS, group_name};
+
+/// Last column of a card; text beyond it is an error (E104).
+pub const CARD_COLUMNS: usize = 80;
+
+/// One non-comment, non-blank line of the deck.
+#[derive(Debug, Clone)]
+pub struct Card {
+    /// 1-based line number.
+    pub line: usize,
+    /// Columns 1..=80, tabs replaced by blanks.
+    pub chars: Vec<char>,
+    /// The whole line as shown in diagnostics (tabs shown as blanks).
+    pub text: String,
+    /// The line held bytes that are not UTF-8 (each shown as U+FFFD).
+    pub invalid_utf8: bool,
+}
+
+impl Card {
+    /// A location spanning `width` columns from `column` on this card.
+    pub fn loc(
+        &self,
+        column: usize,
+        width: usize,
+        group: &'static str,
+        field: &'static str,
+    ) -> Loc {
+        Loc {
+            line: self.line,
+            column,
+            width,
+            group,
+            field,
+            card_text: self.text.clone(),
+        }
+    }
+
+    /// Location of the whole card (its non-blank extent).
+    pub fn whole(&self, group: &'static str) -> Loc {
+        let first = self.chars.iter().position(|&c| c != ' ').unwrap_or(0);
+        let last = self.chars.iter().rposition(|&c| c != ' ').unwrap_or(first);
+        self.loc(first + 1, last + 1 - first, group, "")
+    }
+}
+
+/// A header card and the data cards that follow it.
+#[derive(Debug, Clone)]
+pub struct Section {
+    /// Normalised keyword: upper case, single blanks, e.g. "PRIMARY NODE".
+    pub keyword: String,
+    pub header: Card,
+    pub cards: Vec<Card>,
+}
+
+pub(super) fn is_plain(c: char) -> bool {
+    c == ' ' || c.is_ascii_graphic()
+}
+
+/// Warns once per comment/text line about tabs, non-ASCII and non-UTF-8 text.
+pub(super) fn check_text_chars(
+    chars: &[char],
+    invalid_utf8: bool,
+    loc: impl Fn(usize) -> Loc,
+    sink: &mut Sink,
+    tabs: bool,
+) {
+    if tabs && let Some(p) = chars.iter().position(|&c| c == '\t') {
+        sink.warn(
+            "W305",
+            &loc(p),
+            "tab character in a comment card",
+            "blanks instead of tabs",
+        );
+    }
+    if invalid_utf8 && let Some(p) = chars.iter().position(|&c| c == '\u{FFFD}') {
+        sink.warn(
+            "W307",
+            &loc(p),
+            "non-UTF-8 byte in text (shown as U+FFFD)",
+            "ASCII or UTF-8 text",
+        );
+        return;
+    }
+    if let Some(p) = chars.iter().position(|&c| c != '\t' && !is_plain(c)) {
+        sink.warn(
+            "W306",
+            &loc(p),
+            format!("non-ASCII character {:?} in text", chars[p]),
+            "ASCII text",
+        );
+    }
+}
+
+fn normalise_keyword(s: &str) -> String {
+    s.split([' ', '_'])
+        .filter(|w| !w.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
+        .to_ascii_uppercase()
+}
+
+/// Splits the deck into sections, reporting lexical errors of every line.
+pub fn sections(bytes: &[u8], sink: &mut Sink) -> Vec<Section> {
+    let mut out: Vec<Section> = Vec::new();
+    let mut skipping = false; // inside an unknown or reserved group
+    let mut orphan_reported = false;
+    let mut ended = false;
+    let mut end_warned = false;
+    let mut lines: Vec<&[u8]> = bytes.split(|&b| b == b'\n').collect();
+    if lines.last().is_some_and(|l| l.is_empty()) {
+        lines.pop();
+    }
+    for (i, raw) in lines.into_iter().enumerate() {
+        let line = i + 1;
+        let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
+        let (decoded, invalid_utf8) = match std::str::from_utf8(raw) {
+            Ok(s) => (s.to_string(), false),
+            Err(_) => (String::from_utf8_lossy(raw).into_owned(), true),
+        };
+        let all: Vec<char> = decoded.chars().collect();
+        let text: String = all
+            .iter()
+            .map(|&c| if c == '\t' { ' ' } else { c })
+            .collect();
+        let group = if ended {
+            "*END"
+        } else if skipping {
+            ""
+        } else {
+            out.last().map(|s| group_name(&s.keyword)).unwrap_or("")
+        };
+        let mk = |col: usize, width: usize| Loc {
+            line,
+            column: col,
+            width,
+            group,
+            field: "",
+            card_text: text.clone(),
+        };
+        if all.first() == Some(&'$') {
+            check_text_chars(&all, invalid_utf8, |p| mk(p + 1, 1), sink, true);
+            continue;
+        }
+        if ended {
+            if !end_warned && all.iter().any(|&c| c != ' ' && c != '\t') {
+                sink.warn(
+                    "W304",
+                    &mk(1, text.trim_end().chars().count()),
+                    "card after *END ignored (and every card after it)",
+                    "nothing after *END",
+                );
+                end_warned = true;
+            }
+            continue;
+        }
+        let tabs = all.iter().filter(|&&c| c == '\t').count();
+        if tabs > 0 {
+            let p = all.iter().position(|&c| c == '\t').unwrap_or(0);
+            sink.error(
+                "E105",
+                &mk(p + 1, 1),
+                format!("tab character in a card ({tabs} on this line); read as one blank each"),
+                "blanks: every column is one character",
+            );
+        }
+        let mut chars: Vec<char> = all
+            .iter()
+            .map(|&c| if c == '\t' { ' ' } else { c })
+            .collect();
+        if chars.len() > CARD_COLUMNS {
+            let tail = &chars[CARD_COLUMNS..];
+            if let Some(f) = tail.iter().position(|&c| c != ' ') {
+                let l = tail.iter().rposition(|&c| c != ' ').unwrap_or(f);
+                sink.error(
+                    "E104",
+                    &mk(CARD_COLUMNS + 1 + f, l + 1 - f),
+                    format!(
+                        "text past column 80: `{}`",
+                        tail[f..=l].iter().collect::<String>()
+                    ),
+                    "nothing after column 80",
+                );
+            }
+            chars.truncate(CARD_COLUMNS);
+        }
+        let Some(first) = chars.iter().position(|&c| c != ' ') else {
+            continue; // blank card: ignored
+        };
+        let card = Card {
+            line,
+            chars,
+            text,
+            invalid_utf8,
+        };
+        if card.chars[first] == '*' {
+            if first > 0 {
+                sink.error(
+                    "E111",
+                    &card.loc(first + 1, 1, "", ""),
+                    format!(
+                        "header card starts in column {} (read as a header)",
+                        first + 1
+                    ),
+                    "'*' in column 1",
+                );
+            }
+            let kw_text: String = card.chars[first + 1..].iter().collect();
+            let keyword = normalise_keyword(&kw_text);
+            let width = kw_text.trim_end().chars().count() + 1;
+            orphan_reported = false;
+            if KEYWORDS.contains(&keyword.as_str()) {
+                skipping = false;
+                if keyword == "END" {
+                    ended = true;
+                    continue;
+                }
+                out.push(Section {
+                    keyword,
+                    header: card,
+                    cards: Vec::new(),
+                });
+            } else {
+                skipping = true;
+                sink.error(
+                    "E108",
+                    &card.loc(first + 1, width, "", ""),
+                    format!(
+                        "unknown header keyword `*{}`; its cards are skipped",
+                        kw_text.trim()
+                    ),
+                    format!("one of *{}", KEYWORDS.join(", *")),
+                );
+            }
+            continue;
+        }
+        if skipping {
+            continue;
+        }
+        match out.last_mut() {
+            Some(s) => s.cards.push(card),
+            None => {
+                if !orphan_reported {
+                    sink.error(
+                        "E110",
+                        &card.whole(""),
+                        "data card before any header card (this and the following data cards are skipped)",
+                        "a header card such as *TITLE or *CONTROL first",
+                    );
+                    orphan_reported = true;
+                }
+            }
+        }
+    }
+    out
+}
