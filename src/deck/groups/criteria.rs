@@ -5,7 +5,6 @@
 
 use super::super::card::{Card, Section, split};
 use super::super::diagnostic::{Loc, Sink};
-use super::control::mode_word;
 use super::fields::*;
 use super::layouts::*;
 use super::*;

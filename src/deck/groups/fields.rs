@@ -223,3 +223,16 @@ pub(super) fn span(first: &Field, last: &Field, name: &'static str) -> Loc {
         ..first.loc.clone()
     }
 }
+
+/// The word choosing a card's layout (the MODE of *CONTROL card 3, a criterion's
+/// name) as written: fixed columns 1-10, or the first free-format value, upper case;
+/// read again with diagnostics by the layout it chooses.
+pub(super) fn mode_word(card: &Card) -> String {
+    let text: String = card.chars.iter().collect();
+    let first = if text.contains(',') {
+        text.split(',').next().unwrap_or("").to_string()
+    } else {
+        text.chars().take(10).collect()
+    };
+    first.trim().to_ascii_uppercase()
+}

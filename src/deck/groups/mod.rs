@@ -20,6 +20,7 @@ mod muscle;
 mod nodes;
 mod requests;
 mod solid3;
+mod solution_mode;
 mod spring;
 mod spring6;
 mod surface;
