@@ -1,18 +1,17 @@
 //! Steps an element chain for profiling:
 //! `cargo run --release --example element_steps -- beam 400 2000`
-//! (family: beam, spring6, disc, solid3, muscle).
+//! (family: any name of `hsm::elements::FamilyKind`, or "all").
 use hsm::builder::{ElementKind, element_chain};
+use hsm::elements::FamilyKind;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let kind = match args.first().map(String::as_str).unwrap_or("beam") {
-        "beam" => ElementKind::Beam,
-        "spring6" => ElementKind::CoupledSpring,
-        "disc" => ElementKind::Disc,
-        "solid3" => ElementKind::ViscoelasticLink,
-        "muscle" => ElementKind::Muscle,
-        "surface" => ElementKind::Surface,
-        other => panic!("unknown family {other}"),
+        "all" => ElementKind::All,
+        name => match FamilyKind::of_name(name) {
+            Some(kind) => ElementKind::Family(kind),
+            None => panic!("unknown family {name}"),
+        },
     };
     let n: usize = args.get(1).map_or(400, |a| a.parse().expect("N"));
     let steps: usize = args.get(2).map_or(2000, |a| a.parse().expect("steps"));

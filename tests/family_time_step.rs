@@ -139,7 +139,10 @@ fn coupled_spring_chain_is_stable_below_the_system_estimate_and_not_above() {
 /// `STIFFENING_RECHECK` since the last estimate.
 #[test]
 fn disc_chain_that_stiffens_keeps_a_stable_step() {
-    let mut model = hsm::builder::element_chain(8, hsm::builder::ElementKind::Disc);
+    let mut model = hsm::builder::element_chain(
+        8,
+        hsm::builder::ElementKind::Family(hsm::elements::FamilyKind::Disc),
+    );
     model.solution.end_time = 0.3;
     model.solution.output_interval = 0.01;
     let report = hsm::solver::run(&model, &mut hsm::output::Discard, &mut |_, _| {}).unwrap();

@@ -102,7 +102,7 @@ fn a_chain_of_every_family_draws_a_line_per_element() {
         let n = scene
             .segments
             .iter()
-            .filter(|s| s.kind == LineKind::Element(k))
+            .filter(|s| s.kind == LineKind::Element(fam.kind))
             .count();
         let edges = element_edges(fam.elements[0].ends.len()).len();
         assert_eq!(n, N * edges, "family {k}");

@@ -2,51 +2,44 @@
 //! determinism and allocation tests of every family beyond springs run on them.
 
 use super::ModelBuilder;
+use crate::elements::registry::{ELEMENT_FAMILIES, ELEMENT_FAMILY_COUNT, FamilyKind};
 use crate::model::*;
 use nalgebra::{Matrix3, Matrix6};
 
-/// Which family joins the bodies of an `element_chain`.
+/// Which families join the bodies of an `element_chain`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ElementKind {
-    Beam,
-    CoupledSpring,
-    Disc,
-    ViscoelasticLink,
-    Muscle,
-    Hydrodynamic,
-    /// A triangle patch on each body facing the next, touched by a node of it.
-    Surface,
-    Joint,
-    Actuator,
-    /// Every family at once, one element of each between each pair of bodies.
+    /// One family (`FamilyKind::Spring`: axial spring-dampers between the centres).
+    Family(FamilyKind),
+    /// Every family beyond springs at once, one element of each between each pair of
+    /// bodies.
     All,
 }
 
 impl ElementKind {
-    pub const FAMILIES: [ElementKind; 9] = [
-        ElementKind::Beam,
-        ElementKind::CoupledSpring,
-        ElementKind::Disc,
-        ElementKind::ViscoelasticLink,
-        ElementKind::Muscle,
-        ElementKind::Hydrodynamic,
-        ElementKind::Surface,
-        ElementKind::Joint,
-        ElementKind::Actuator,
-    ];
+    /// Each family beyond springs alone, in the registry's order.
+    pub const FAMILIES: [ElementKind; ELEMENT_FAMILY_COUNT] = {
+        let mut out = [ElementKind::All; ELEMENT_FAMILY_COUNT];
+        let mut i = 0;
+        while i < ELEMENT_FAMILY_COUNT {
+            out[i] = ElementKind::Family(ELEMENT_FAMILIES[i]);
+            i += 1;
+        }
+        out
+    };
 
     pub fn name(self) -> &'static str {
         match self {
-            ElementKind::Beam => "beam",
-            ElementKind::CoupledSpring => "spring6",
-            ElementKind::Disc => "disc",
-            ElementKind::ViscoelasticLink => "solid3",
-            ElementKind::Muscle => "muscle",
-            ElementKind::Hydrodynamic => "hydrodynamic",
-            ElementKind::Surface => "surface",
-            ElementKind::Joint => "joint",
-            ElementKind::Actuator => "actuator",
+            ElementKind::Family(kind) => kind.name(),
             ElementKind::All => "all",
+        }
+    }
+
+    /// Whether the chain has elements of `kind`.
+    pub fn has(self, kind: FamilyKind) -> bool {
+        match self {
+            ElementKind::Family(k) => k == kind,
+            ElementKind::All => kind.is_element_family(),
         }
     }
 }
@@ -62,14 +55,60 @@ impl ElementKind {
 pub fn element_chain(n: usize, kind: ElementKind) -> Model {
     let mut mb = ModelBuilder::new(&format!("{} chain N = {n}", kind.name()), 0.1, None);
     mb.vertebra_stack(n);
+    // The joints' and legs' nodes come after every other family's (the order the
+    // chains were first built in, which the shipped results keep).
+    for late in [false, true] {
+        for i in 0..n {
+            // The spring6 and the disc share their two nodes.
+            let pair = (!late
+                && (kind.has(FamilyKind::CoupledSpring) || kind.has(FamilyKind::Disc)))
+            .then(|| {
+                let z = super::STACK_SPACING * i as f64;
+                (
+                    mb.node(i, Vec3::new(0.0, 0.0, z + 0.005)),
+                    mb.node(i + 1, Vec3::new(0.0, 0.0, z + super::STACK_SPACING - 0.005)),
+                )
+            });
+            for family in FamilyKind::ALL {
+                if kind.has(family) && nodes_late(family) == late {
+                    add(&mut mb, family, i, pair);
+                }
+            }
+        }
+    }
+    mb.base_half_sine(201);
+    mb.build()
+}
+
+/// Whether a family's elements are added in the second pass over the bodies.
+fn nodes_late(family: FamilyKind) -> bool {
+    match family {
+        FamilyKind::Joint | FamilyKind::Actuator => true,
+        FamilyKind::Spring
+        | FamilyKind::Beam
+        | FamilyKind::CoupledSpring
+        | FamilyKind::Disc
+        | FamilyKind::ViscoelasticLink
+        | FamilyKind::Muscle
+        | FamilyKind::Hydrodynamic
+        | FamilyKind::Surface => false,
+    }
+}
+
+/// One element of `family` between bodies i and i + 1 (`pair`: the spring6's and
+/// disc's nodes).
+fn add(mb: &mut ModelBuilder, family: FamilyKind, i: usize, pair: Option<(NodeRef, NodeRef)>) {
     let spacing = super::STACK_SPACING;
-    let all = kind == ElementKind::All;
-    for i in 0..n {
-        let (lo, up) = (NodeRef::Primary(i), NodeRef::Primary(i + 1));
-        let z = spacing * i as f64;
-        let id = i as u32 + 1;
-        let length = spacing;
-        if all || kind == ElementKind::Beam {
+    let (lo, up) = (NodeRef::Primary(i), NodeRef::Primary(i + 1));
+    let z = spacing * i as f64;
+    let id = i as u32 + 1;
+    let length = spacing;
+    let shared = || pair.expect("the spring6 and disc nodes of this pair");
+    match family {
+        FamilyKind::Spring => {
+            mb.spring(lo, up, 2e5, 20.0);
+        }
+        FamilyKind::Beam => {
             let (area, e) = (4e-4, 5e7);
             let i2 = area * area / (4.0 * std::f64::consts::PI);
             mb.elements().beams.push(Beam {
@@ -89,51 +128,47 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 damping: 1e-5,
             });
         }
-        if all || kind == ElementKind::CoupledSpring || kind == ElementKind::Disc {
-            let a = mb.node(i, Vec3::new(0.0, 0.0, z + 0.005));
-            let b = mb.node(i + 1, Vec3::new(0.0, 0.0, z + length - 0.005));
-            if all || kind == ElementKind::CoupledSpring {
-                let mut k = Matrix6::from_diagonal(&nalgebra::Vector6::new(
-                    2e5, 2e5, 1e6, 50.0, 50.0, 30.0,
-                ));
-                // Shear along x coupled with rotation about y, as in a disc.
-                k[(0, 4)] = 500.0;
-                k[(4, 0)] = 500.0;
-                let c = Matrix6::from_diagonal(&nalgebra::Vector6::new(
-                    10.0, 10.0, 20.0, 0.01, 0.01, 0.01,
-                ));
-                mb.elements().coupled_springs.push(CoupledSpring {
-                    id,
-                    nodes: [a, b],
-                    frame: Matrix3::identity(),
-                    stiffness: k,
-                    damping: c,
-                });
-            }
-            if all || kind == ElementKind::Disc {
-                let fit = |pa: f64, pb: f64, na: f64, nb: f64, damping: f64| DiscDof {
-                    response: DiscResponse::Fit {
-                        positive: [pa, pb],
-                        negative: [na, nb],
-                    },
-                    damping,
-                };
-                mb.elements().discs.push(Disc {
-                    id,
-                    nodes: [a, b],
-                    frame: Matrix3::identity(),
-                    dofs: [
-                        fit(2e5, 1e7, 1.5e5, 1e7, 10.0),
-                        fit(2e5, 1e7, 2e5, 1e7, 10.0),
-                        fit(5e5, 0.0, 1e6, 5e7, 20.0),
-                        fit(50.0, 500.0, 50.0, 500.0, 0.01),
-                        fit(40.0, 400.0, 60.0, 800.0, 0.01),
-                        fit(30.0, 300.0, 30.0, 300.0, 0.01),
-                    ],
-                });
-            }
+        FamilyKind::CoupledSpring => {
+            let (a, b) = shared();
+            let mut k =
+                Matrix6::from_diagonal(&nalgebra::Vector6::new(2e5, 2e5, 1e6, 50.0, 50.0, 30.0));
+            // Shear along x coupled with rotation about y, as in a disc.
+            k[(0, 4)] = 500.0;
+            k[(4, 0)] = 500.0;
+            let c =
+                Matrix6::from_diagonal(&nalgebra::Vector6::new(10.0, 10.0, 20.0, 0.01, 0.01, 0.01));
+            mb.elements().coupled_springs.push(CoupledSpring {
+                id,
+                nodes: [a, b],
+                frame: Matrix3::identity(),
+                stiffness: k,
+                damping: c,
+            });
         }
-        if all || kind == ElementKind::ViscoelasticLink {
+        FamilyKind::Disc => {
+            let (a, b) = shared();
+            let fit = |pa: f64, pb: f64, na: f64, nb: f64, damping: f64| DiscDof {
+                response: DiscResponse::Fit {
+                    positive: [pa, pb],
+                    negative: [na, nb],
+                },
+                damping,
+            };
+            mb.elements().discs.push(Disc {
+                id,
+                nodes: [a, b],
+                frame: Matrix3::identity(),
+                dofs: [
+                    fit(2e5, 1e7, 1.5e5, 1e7, 10.0),
+                    fit(2e5, 1e7, 2e5, 1e7, 10.0),
+                    fit(5e5, 0.0, 1e6, 5e7, 20.0),
+                    fit(50.0, 500.0, 50.0, 500.0, 0.01),
+                    fit(40.0, 400.0, 60.0, 800.0, 0.01),
+                    fit(30.0, 300.0, 30.0, 300.0, 0.01),
+                ],
+            });
+        }
+        FamilyKind::ViscoelasticLink => {
             mb.elements().viscoelastic_links.push(ViscoelasticLink {
                 id,
                 nodes: [lo, up],
@@ -144,7 +179,7 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 free_length: length,
             });
         }
-        if all || kind == ElementKind::Muscle {
+        FamilyKind::Muscle => {
             mb.elements().muscles.push(Muscle {
                 id,
                 nodes: [lo, up],
@@ -156,7 +191,7 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 free_length: length,
             });
         }
-        if all || kind == ElementKind::Hydrodynamic {
+        FamilyKind::Hydrodynamic => {
             // K A / h = 1e5 N/m axially, C A / h = 1 N s/m.
             let corner = |c: usize, dz: f64| {
                 let (x, y) = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)][c];
@@ -176,7 +211,7 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 reference_volume: 1e-6,
             });
         }
-        if all || kind == ElementKind::Surface {
+        FamilyKind::Surface => {
             // A patch 10 mm above body i facing up, and a node of body i + 1 pressed
             // 0.1 mm into it (so the contact carries force from the start), with friction.
             let h = z + 0.01;
@@ -192,11 +227,7 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
             let c = mb.contact(s, node);
             mb.elements().contacts[c].id = id;
         }
-    }
-    for i in 0..n {
-        let z = spacing * i as f64;
-        let id = i as u32 + 1;
-        if all || kind == ElementKind::Joint {
+        FamilyKind::Joint => {
             let middle = Vec3::new(0.0, 0.0, z + 0.5 * spacing);
             let (a, b) = (mb.node(i, middle), mb.node(i + 1, middle));
             mb.elements().joints.push(Joint {
@@ -210,7 +241,7 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
                 rotational_damping: 1e-3,
             });
         }
-        if all || kind == ElementKind::Actuator {
+        FamilyKind::Actuator => {
             let (a, b) = (
                 mb.node(i, Vec3::new(0.005, 0.0, z + 0.002)),
                 mb.node(i + 1, Vec3::new(0.005, 0.0, z + spacing - 0.002)),
@@ -225,6 +256,4 @@ pub fn element_chain(n: usize, kind: ElementKind) -> Model {
             });
         }
     }
-    mb.base_half_sine(201);
-    mb.build()
 }

@@ -286,30 +286,6 @@ pub fn stiffening_ratio(now: f64, then: f64) -> f64 {
     }
 }
 
-/// The `ElementFamily` items every family spells the same way: its deck name and CSV
-/// prefix, and the count, user ids and points of the elements in its vector `$list`
-/// (each with fields `id` and `points`). Used inside `impl ElementFamily for ...`.
-macro_rules! element_list {
-    ($name:literal, $prefix:literal, $list:ident) => {
-        fn name(&self) -> &'static str {
-            $name
-        }
-        fn prefix(&self) -> &'static str {
-            $prefix
-        }
-        fn len(&self) -> usize {
-            self.$list.len()
-        }
-        fn id(&self, i: usize) -> u32 {
-            self.$list[i].id
-        }
-        fn points(&self, i: usize) -> &[usize] {
-            &self.$list[i].points
-        }
-    };
-}
-pub(crate) use element_list;
-
 /// Runs `f(i, element, out)` over a family's elements and their output slots, on
 /// rayon's pool when `parallel`, and returns the sum of what `f` returns in element
 /// order (so one thread and many give the same bits).

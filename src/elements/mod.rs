@@ -1,52 +1,37 @@
-//! Deformable elements. One module per family; each family stores its elements
-//! together and computes their forces in one loop over the group. The axial springs
-//! have their own tuned loop in the solver; every other family goes through
-//! `family::ElementFamily`.
+//! Deformable elements. `registry` is the table of every family (the axial springs
+//! included); each family lives in its own folder (its family type, kernel and law
+//! files). The axial springs have their own tuned loop in the solver
+//! (`spring::SpringGroup`); every other family is a `kernel::KernelFamily` over its
+//! element kernel and reaches the solver as a `family::ElementFamily`.
+//!
+//! Shared by several families: `family` (the trait, kinematics, loads, tangents, the
+//! axial helpers), `kernel` (the loop they share), `relative_motion` (the spring6 and
+//! disc kinematics) and `relaxation` (the viscoelastic and muscle updates).
 
 pub mod actuator;
 pub mod beam;
-pub mod bulk_law;
-pub mod contact_law;
 pub mod coupled_spring;
-pub mod cylinder_volume;
 pub mod disc;
-pub mod disc_law;
 pub mod family;
-pub mod hexahedron_volume;
 pub mod hydrodynamic;
 pub mod joint;
-pub mod joint_terms;
+pub mod kernel;
 pub mod muscle;
-pub mod muscle_element;
+pub mod registry;
 pub mod relative_motion;
 pub mod relaxation;
 pub mod spring;
 pub mod surface;
-pub mod surface_patch;
 #[cfg(test)]
 mod test_rng;
-pub mod three_parameter;
 pub mod viscoelastic_link;
 
-use crate::model::{Model, NodeRef};
-use family::ElementFamily;
+// The paths the law and geometry modules had before the families got their folders.
+pub use disc::law as disc_law;
+pub use hydrodynamic::{bulk_law, cylinder_volume, hexahedron_volume};
+pub use joint::terms as joint_terms;
+pub use muscle as muscle_element;
+pub use surface::{contact_law, patch as surface_patch};
+pub use viscoelastic_link::three_parameter;
 
-/// The model's element families beyond the axial springs, in a fixed order, each
-/// present only if the model has elements of it. `point_of` gives a node's point index.
-pub fn families(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Vec<Box<dyn ElementFamily>> {
-    let families: Vec<Box<dyn ElementFamily>> = vec![
-        // The order of `Elements`, `State::elements`, elements.csv and the listing.
-        Box::new(beam::BeamFamily::new(model, point_of)),
-        Box::new(coupled_spring::CoupledSpringFamily::new(model, point_of)),
-        Box::new(disc::DiscFamily::new(model, point_of)),
-        Box::new(viscoelastic_link::ViscoelasticLinkFamily::new(
-            model, point_of,
-        )),
-        Box::new(muscle_element::MuscleFamily::new(model, point_of)),
-        Box::new(hydrodynamic::HydrodynamicFamily::new(model, point_of)),
-        Box::new(surface::SurfaceFamily::new(model, point_of)),
-        Box::new(joint::JointFamily::new(model, point_of)),
-        Box::new(actuator::ActuatorFamily::new(model, point_of)),
-    ];
-    families.into_iter().filter(|f| !f.is_empty()).collect()
-}
+pub use registry::{FamilyKind, families};

@@ -3,9 +3,11 @@
 //! Every index is valid and every number in range: the deck checker guarantees it.
 
 use super::{NodeRef, TimeFunction, Vec3};
+use crate::elements::FamilyKind;
 use nalgebra::{Matrix3, Matrix6};
 
-/// Every element family other than the axial springs, in deck order within each family.
+/// Every element family other than the axial springs (`elements::FamilyKind`), in deck
+/// order within each family.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct Elements {
     pub beams: Vec<Beam>,
@@ -23,22 +25,27 @@ pub struct Elements {
 }
 
 impl Elements {
-    pub fn is_empty(&self) -> bool {
-        self.beams.is_empty()
-            && self.coupled_springs.is_empty()
-            && self.discs.is_empty()
-            && self.viscoelastic_links.is_empty()
-            && self.muscles.is_empty()
-            && self.hydrodynamics.is_empty()
-            && self.contacts.is_empty()
-            && self.joints.is_empty()
-            && self.actuators.is_empty()
+    /// The number of elements of family `kind` (a surface's elements are its contact
+    /// pairs); 0 for the springs, which the model keeps in `Model::springs`.
+    pub fn count(&self, kind: FamilyKind) -> usize {
+        match kind {
+            FamilyKind::Spring => 0,
+            FamilyKind::Beam => self.beams.len(),
+            FamilyKind::CoupledSpring => self.coupled_springs.len(),
+            FamilyKind::Disc => self.discs.len(),
+            FamilyKind::ViscoelasticLink => self.viscoelastic_links.len(),
+            FamilyKind::Muscle => self.muscles.len(),
+            FamilyKind::Hydrodynamic => self.hydrodynamics.len(),
+            FamilyKind::Surface => self.contacts.len(),
+            FamilyKind::Joint => self.joints.len(),
+            FamilyKind::Actuator => self.actuators.len(),
+        }
     }
 
-    /// Every element's id and points (its nodes), family by family in the order beam,
-    /// spring6, disc, solid3, muscle, hydrodynamic, surface (contact pairs: the contact
-    /// node and its patch's anchor), joint, actuator.
-    pub fn node_lists(&self) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
+    /// Each element's id and points (its nodes) in family `kind`, in deck order; a
+    /// contact pair's points are the contact node and its patch's anchor. Empty for the
+    /// springs (`Model::springs`).
+    pub fn nodes(&self, kind: FamilyKind) -> Vec<(u32, Vec<NodeRef>)> {
         fn listed<T>(
             elements: &[T],
             f: impl Fn(&T) -> (u32, &[NodeRef]),
@@ -51,32 +58,49 @@ impl Elements {
                 })
                 .collect()
         }
-        vec![
-            listed(&self.beams, |x| (x.id, &x.nodes)),
-            listed(&self.coupled_springs, |x| (x.id, &x.nodes)),
-            listed(&self.discs, |x| (x.id, &x.nodes)),
-            listed(&self.viscoelastic_links, |x| (x.id, &x.nodes)),
-            listed(&self.muscles, |x| (x.id, &x.nodes)),
-            listed(&self.hydrodynamics, |x| (x.id, x.nodes())),
-            self.contacts
+        match kind {
+            FamilyKind::Spring => vec![],
+            FamilyKind::Beam => listed(&self.beams, |x| (x.id, &x.nodes)),
+            FamilyKind::CoupledSpring => listed(&self.coupled_springs, |x| (x.id, &x.nodes)),
+            FamilyKind::Disc => listed(&self.discs, |x| (x.id, &x.nodes)),
+            FamilyKind::ViscoelasticLink => listed(&self.viscoelastic_links, |x| (x.id, &x.nodes)),
+            FamilyKind::Muscle => listed(&self.muscles, |x| (x.id, &x.nodes)),
+            FamilyKind::Hydrodynamic => listed(&self.hydrodynamics, |x| (x.id, x.nodes())),
+            FamilyKind::Surface => self
+                .contacts
                 .iter()
                 .map(|c| (c.id, vec![c.node, self.surfaces[c.surface].patch[0]]))
                 .collect(),
-            listed(&self.joints, |x| (x.id, &x.nodes)),
-            listed(&self.actuators, |x| (x.id, &x.nodes)),
-        ]
+            FamilyKind::Joint => listed(&self.joints, |x| (x.id, &x.nodes)),
+            FamilyKind::Actuator => listed(&self.actuators, |x| (x.id, &x.nodes)),
+        }
     }
 
+    /// Every element's id and points, family by family in the registry's order
+    /// (`FamilyKind::ALL` without the springs).
+    pub fn node_lists(&self) -> Vec<Vec<(u32, Vec<NodeRef>)>> {
+        FamilyKind::element_families()
+            .map(|k| self.nodes(k))
+            .collect()
+    }
+
+    /// Number of elements of every family (contact pairs for surfaces).
     pub fn len(&self) -> usize {
-        self.beams.len()
-            + self.coupled_springs.len()
-            + self.discs.len()
-            + self.viscoelastic_links.len()
-            + self.muscles.len()
-            + self.hydrodynamics.len()
-            + self.contacts.len()
-            + self.joints.len()
-            + self.actuators.len()
+        FamilyKind::ALL.into_iter().map(|k| self.count(k)).sum()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+}
+
+impl super::Model {
+    /// The number of elements of family `kind`, the springs included.
+    pub fn family_len(&self, kind: FamilyKind) -> usize {
+        match kind {
+            FamilyKind::Spring => self.springs.len(),
+            _ => self.elements.count(kind),
+        }
     }
 }
 

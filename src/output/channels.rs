@@ -229,6 +229,9 @@ pub fn node_value(i: usize, s: &NodeState) -> f64 {
     }
 }
 
+/// Prefix of the spring channels (the registry's): `S<id>.force`.
+pub const SPRING_PREFIX: &str = crate::elements::FamilyKind::Spring.prefix();
+
 /// Spring channels: `S<id>.<name>`.
 pub const SPRING_CHANNELS: [(&str, Dim); 6] = [
     ("length", Dim::Length),

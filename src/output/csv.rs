@@ -9,7 +9,7 @@
 use super::ResultSink;
 use super::channels::{
     BODY_CHANNELS, Dim, ENERGY_CHANNELS, NODE_CHANNELS, REACTION_CHANNELS, SPRING_CHANNELS,
-    UnitLabels, body_value, energy_value, node_value, reaction_value, spring_value,
+    SPRING_PREFIX, UnitLabels, body_value, energy_value, node_value, reaction_value, spring_value,
 };
 use super::check_state;
 use crate::model::{Model, Vec3};
@@ -186,7 +186,7 @@ impl<W: Write> ResultSink for CsvWriter<W> {
         for &s in &spring_idx {
             let id = model.springs[s].id;
             for (name, dim) in SPRING_CHANNELS {
-                header_field(w, "S", Some(id), name, labels.of(dim))?;
+                header_field(w, SPRING_PREFIX, Some(id), name, labels.of(dim))?;
             }
         }
         writeln!(w)?;

@@ -19,6 +19,7 @@ use super::ResultSink;
 use super::check_state;
 use super::families::{FamilyLayout, layouts};
 use crate::elements::family::Quantity;
+use crate::elements::registry::{ELEMENT_FAMILIES, ELEMENT_FAMILY_COUNT, FamilyKind, PlotRecords};
 use crate::model::{Model, NodeRef, PlotRequest, Units, Vec3};
 use crate::state::{Due, State, Summary, Termination};
 use nalgebra::Quaternion;
@@ -34,18 +35,21 @@ pub const FORMAT_VERSION: u32 = 3;
 pub const READABLE_VERSIONS: [u32; 3] = [1, 2, 3];
 
 /// The element families beyond springs as the plot file names them: family name (as in
-/// the deck and `FamilyLayout::name`) and channel prefix, in the solver's order.
-pub const FAMILIES: &[(&str, &str)] = &[
-    ("beam", "BM"),
-    ("spring6", "CS"),
-    ("disc", "DS"),
-    ("solid3", "VL"),
-    ("muscle", "MU"),
-    ("hydrodynamic", "HY"),
-    ("surface", "SF"),
-    ("joint", "JT"),
-    ("actuator", "AC"),
-];
+/// the deck and `FamilyLayout::name`) and channel prefix, in the solver's order (the
+/// registry's, `elements::registry::ELEMENT_FAMILIES`).
+pub const FAMILIES: [(&str, &str); ELEMENT_FAMILY_COUNT] = {
+    let mut out = [("", ""); ELEMENT_FAMILY_COUNT];
+    let mut i = 0;
+    while i < ELEMENT_FAMILY_COUNT {
+        let k = ELEMENT_FAMILIES[i];
+        out[i] = (k.name(), k.prefix());
+        i += 1;
+    }
+    out
+};
+
+/// The springs' records (`spring` in the header, `s` in frames).
+const SPRING: PlotRecords = FamilyKind::Spring.info().plot;
 
 /// Header view of one body: user id and centre of gravity at t = 0
 /// (the initial orientation is the identity by definition).
@@ -93,10 +97,11 @@ pub struct PlotChannel {
 /// An element family in the header (version 2).
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotFamily {
-    /// "beam", "spring6", "disc", "solid3", "muscle", "hydrodynamic", "surface", "joint"
-    /// or "actuator".
+    /// The family (the reader accepts only the registry's name and prefix pairs).
+    pub kind: FamilyKind,
+    /// Its name and channel prefix as the file gives them (`kind.name()`,
+    /// `kind.prefix()`).
     pub name: String,
-    /// "BM", "CS", "DS", "VL" or "MU".
     pub prefix: String,
     pub channels: Vec<PlotChannel>,
     pub elements: Vec<PlotElement>,
@@ -267,6 +272,8 @@ struct Ids {
 
 struct WrittenFamily {
     prefix: &'static str,
+    /// The word of its frame records ("e").
+    record: &'static str,
     ids: Vec<u32>,
     channels: usize,
     /// Index of the family in `State::elements`; None when the solver reports no
@@ -319,8 +326,9 @@ impl<W: Write> PlotWriter<W> {
     /// channels from the layout of the same family name.
     pub fn begin_with_layouts(&mut self, model: &Model, layout: &[FamilyLayout]) -> io::Result<()> {
         let mut families = Vec::new();
-        for ((name, prefix), elements) in FAMILIES.iter().zip(model.elements.node_lists()) {
-            let state_index = layout.iter().position(|l| l.name == *name);
+        for kind in FamilyKind::element_families() {
+            let (name, elements) = (kind.name(), model.elements.nodes(kind));
+            let state_index = layout.iter().position(|l| l.name == name);
             if elements.is_empty() {
                 if state_index.is_some() {
                     return Err(invalid(format!(
@@ -350,7 +358,7 @@ impl<W: Write> PlotWriter<W> {
                 }
                 None => (&[][..], (0..ids.len()).collect()),
             };
-            families.push((*name, *prefix, elements, channels, state_index, order));
+            families.push((kind, elements, channels, state_index, order));
         }
 
         let w = &mut self.out;
@@ -376,13 +384,15 @@ impl<W: Write> PlotWriter<W> {
         for s in &model.springs {
             let a = end_label(model, s.nodes[0]);
             let b = end_label(model, s.nodes[1]);
-            writeln!(w, "spring {} {a} {b}", s.id)?;
+            writeln!(w, "{} {} {a} {b}", SPRING.header, s.id)?;
         }
         writeln!(w, "families {}", families.len())?;
-        for (name, prefix, elements, channels, _, _) in &families {
+        for (kind, elements, channels, _, _) in &families {
             writeln!(
                 w,
-                "family {name} {prefix} {} {}",
+                "family {} {} {} {}",
+                kind.name(),
+                kind.prefix(),
                 elements.len(),
                 channels.len()
             )?;
@@ -390,7 +400,7 @@ impl<W: Write> PlotWriter<W> {
                 writeln!(w, "channel {} {}", c.name, quantity_word(c.quantity))?;
             }
             for (id, nodes) in elements {
-                write!(w, "element {id}")?;
+                write!(w, "{} {id}", kind.info().plot.header)?;
                 for &n in nodes {
                     write!(w, " {}", end_label(model, n))?;
                 }
@@ -432,8 +442,9 @@ impl<W: Write> PlotWriter<W> {
         self.families = families
             .into_iter()
             .map(
-                |(_, prefix, elements, channels, state_index, order)| WrittenFamily {
-                    prefix,
+                |(kind, elements, channels, state_index, order)| WrittenFamily {
+                    prefix: kind.prefix(),
+                    record: kind.info().plot.frame,
                     ids: elements.iter().map(|e| e.0).collect(),
                     channels: channels.len(),
                     state_index,
@@ -511,11 +522,11 @@ impl<W: Write> ResultSink for PlotWriter<W> {
             )?;
         }
         for (s, id) in state.springs.iter().zip(&self.ids.springs) {
-            writeln!(w, "s {id} {:e}", s.force)?;
+            writeln!(w, "{} {id} {:e}", SPRING.frame, s.force)?;
         }
         for f in &self.families {
             for (id, &i) in f.ids.iter().zip(&f.order) {
-                write!(w, "e {}{id}", f.prefix)?;
+                write!(w, "{} {}{id}", f.record, f.prefix)?;
                 if let Some(s) = f.state_index {
                     for v in state.elements[s].element(i) {
                         write!(w, " {v:e}")?;

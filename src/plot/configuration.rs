@@ -6,29 +6,34 @@ use super::canvas::{Canvas, text_of};
 use super::font::FAMILY;
 use super::scene::{LineKind, Scene};
 use super::view::{Projection, View, intensity};
+use crate::elements::registry::{ELEMENT_FAMILIES, ELEMENT_FAMILY_COUNT, FamilyKind};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// Colour of body centres (unique in the picture, so tests can find them).
 pub const BODY: RGBColor = RGBColor(220, 20, 20);
 pub const NODE: RGBColor = RGBColor(0, 130, 60);
-pub const SPRING: RGBColor = RGBColor(60, 100, 180);
+pub const SPRING: RGBColor = colour_of(FamilyKind::Spring);
 pub const OUTLINE: RGBColor = RGBColor(25, 25, 25);
 /// Everything of the undeformed configuration when drawn under the deformed one.
 pub const UNDEFORMED: RGBColor = RGBColor(185, 185, 185);
-/// Element families in `plotfile::FAMILIES` order: beam, spring6, disc, solid3, muscle,
-/// hydrodynamic, surface (contact pairs, slate), joint, actuator.
-pub const FAMILY_COLOURS: [RGBColor; 9] = [
-    RGBColor(230, 120, 20),
-    RGBColor(140, 60, 170),
-    RGBColor(150, 100, 40),
-    RGBColor(0, 150, 150),
-    RGBColor(160, 30, 80),
-    RGBColor(30, 110, 220),
-    RGBColor(90, 110, 130),
-    RGBColor(200, 40, 40),
-    RGBColor(60, 150, 60),
-];
+
+/// A family's colour (`FamilyInfo::colour`).
+pub const fn colour_of(kind: FamilyKind) -> RGBColor {
+    let [r, g, b] = kind.info().colour;
+    RGBColor(r, g, b)
+}
+
+/// Element families in `plotfile::FAMILIES` order (the registry's, without the springs).
+pub const FAMILY_COLOURS: [RGBColor; ELEMENT_FAMILY_COUNT] = {
+    let mut out = [RGBColor(0, 0, 0); ELEMENT_FAMILY_COUNT];
+    let mut i = 0;
+    while i < ELEMENT_FAMILY_COUNT {
+        out[i] = colour_of(ELEMENT_FAMILIES[i]);
+        i += 1;
+    }
+    out
+};
 
 /// How a configuration is drawn in a panel.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -294,7 +299,7 @@ pub fn draw_panel<DB: DrawingBackend>(
             for s in &scene.segments {
                 let base = match s.kind {
                     LineKind::Spring => SPRING,
-                    LineKind::Element(f) => FAMILY_COLOURS[f % FAMILY_COLOURS.len()],
+                    LineKind::Element(f) => colour_of(f),
                 };
                 let c = if ghost {
                     UNDEFORMED

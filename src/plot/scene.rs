@@ -3,8 +3,9 @@
 //! bone outlines carried by their bodies.
 
 use super::outline::Outlines;
+use crate::elements::FamilyKind;
 use crate::model::Vec3;
-use crate::output::plotfile::{FAMILIES, PlotEnd, PlotFile, PlotFrame};
+use crate::output::plotfile::{PlotEnd, PlotFile, PlotFrame};
 use nalgebra::UnitQuaternion;
 use std::collections::HashMap;
 
@@ -48,9 +49,8 @@ impl EndIndex {
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LineKind {
     Spring,
-    /// An element of the family `plotfile::FAMILIES[i]` (beam, spring6, disc, solid3,
-    /// muscle, hydrodynamic, surface, joint, actuator).
-    Element(usize),
+    /// An element of a family beyond springs.
+    Element(FamilyKind),
 }
 
 #[derive(Debug, Clone, PartialEq)]
@@ -173,10 +173,7 @@ fn build(
     }
     for (f, fam) in plot.families.iter().enumerate() {
         let main = fam.main_force();
-        let kind = FAMILIES
-            .iter()
-            .position(|(n, _)| *n == fam.name)
-            .unwrap_or(0);
+        let kind = fam.kind;
         for (i, e) in fam.elements.iter().enumerate() {
             let force = match (frame, main) {
                 (Some(fr), Some(c)) => fr.element(fam, f, i)[c],

@@ -40,6 +40,7 @@ pub fn plot_file() -> PlotFile {
         angular_velocity: Vec3::new(0.0, 2.0, 0.0),
     };
     let family = PlotFamily {
+        kind: hsm::elements::FamilyKind::Muscle,
         name: "muscle".into(),
         prefix: "MU".into(),
         channels: vec![

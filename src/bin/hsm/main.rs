@@ -113,21 +113,19 @@ fn main() -> ExitCode {
     }
 }
 
-/// The element families the model has, for `hsm check` ("" when none).
+/// The element families the model has, for `hsm check` ("" when none): each family's
+/// count in the registry's order (a surface's are its contact pairs, after the number
+/// of patches).
 fn element_counts(e: &hsm::model::Elements) -> String {
-    let families = [
-        (e.beams.len(), "beams"),
-        (e.coupled_springs.len(), "coupled springs"),
-        (e.discs.len(), "discs"),
-        (e.viscoelastic_links.len(), "viscoelastic links"),
-        (e.muscles.len(), "muscles"),
-        (e.hydrodynamics.len(), "hydrodynamic elements"),
-        (e.surfaces.len(), "surfaces"),
-        (e.contacts.len(), "contact pairs"),
-        (e.joints.len(), "joints"),
-        (e.actuators.len(), "actuators"),
-    ];
-    families
+    use hsm::elements::FamilyKind;
+    let mut counts = Vec::new();
+    for kind in FamilyKind::element_families() {
+        if kind == FamilyKind::Surface {
+            counts.push((e.surfaces.len(), "surfaces"));
+        }
+        counts.push((e.count(kind), kind.info().counted));
+    }
+    counts
         .iter()
         .filter(|(n, _)| *n > 0)
         .map(|(n, name)| format!(", {n} {name}"))

@@ -39,6 +39,7 @@ pub use solid3::RawSolid3;
 pub use spring6::RawSpring6;
 pub use surface::{RawPenetration, RawSurface};
 
+use crate::elements::FamilyKind;
 use control::{control, title, units};
 use curve::curve;
 use motion::{load, motion, velocity};
@@ -226,6 +227,22 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             }
             seen.push((s.keyword.as_str(), s.header.line));
         }
+        if let Some(kind) = FamilyKind::of_keyword(&s.keyword) {
+            // Every family's group has its reader (an exhaustive match).
+            match kind {
+                FamilyKind::Spring => spring(s, &mut raw, sink),
+                FamilyKind::Beam => beam::beam(s, &mut raw, sink),
+                FamilyKind::CoupledSpring => spring6::spring6(s, &mut raw, sink),
+                FamilyKind::Disc => disc::disc(s, &mut raw, sink),
+                FamilyKind::ViscoelasticLink => solid3::solid3(s, &mut raw, sink),
+                FamilyKind::Muscle => muscle::muscle(s, &mut raw, sink),
+                FamilyKind::Hydrodynamic => hydrodynamic::hydrodynamic(s, &mut raw, sink),
+                FamilyKind::Surface => surface::surface(s, &mut raw, sink),
+                FamilyKind::Joint => joint::joint(s, &mut raw, sink),
+                FamilyKind::Actuator => actuator::actuator(s, &mut raw, sink),
+            }
+            continue;
+        }
         match s.keyword.as_str() {
             "TITLE" => title(s, &mut raw, sink),
             "UNITS" => units(s, &mut raw, sink),
@@ -234,22 +251,12 @@ pub fn parse(sections: &[Section], sink: &mut Sink) -> Raw {
             "SECONDARY NODE" => secondary(s, &mut raw, sink),
             "CURVE" => curve(s, &mut raw, sink),
             "FILTER" => filter::filter(s, &mut raw, sink),
-            "SPRING" => spring(s, &mut raw, sink),
             "PRESCRIBED MOTION" => motion(s, &mut raw, sink),
             "INITIAL VELOCITY" => velocity(s, &mut raw, sink),
             "LOAD" => load(s, &mut raw, sink),
             "OUTPUT" => output(s, &mut raw, sink),
             "PLOT" => plot(s, &mut raw, sink),
             "FRAME" => frame::frame(s, &mut raw, sink),
-            "BEAM" => beam::beam(s, &mut raw, sink),
-            "SPRING6" => spring6::spring6(s, &mut raw, sink),
-            "DISC" => disc::disc(s, &mut raw, sink),
-            "SOLID3" => solid3::solid3(s, &mut raw, sink),
-            "MUSCLE" => muscle::muscle(s, &mut raw, sink),
-            "HYDRODYNAMIC" => hydrodynamic::hydrodynamic(s, &mut raw, sink),
-            "SURFACE" => surface::surface(s, &mut raw, sink),
-            "JOINT" => joint::joint(s, &mut raw, sink),
-            "ACTUATOR" => actuator::actuator(s, &mut raw, sink),
             "CROSS SECTION" => cross_section::cross_section(s, &mut raw, sink),
             "CRITERIA" => criteria::criteria(s, &mut raw, sink),
             _ => {}

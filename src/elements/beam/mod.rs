@@ -30,10 +30,9 @@ pub use deformation::{
 };
 pub use section::{SparseStiffness, local_stiffness, shear_ratio};
 
-use super::family::{
-    Channel, ElementFamily, End, EndLoads, EndTangent, Kinematics, Quantity, Tangent, channel,
-    element_list, for_each_element,
-};
+use super::family::{Channel, End, EndLoads, EndTangent, Kinematics, Quantity, Tangent, channel};
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use crate::model::{Beam, Mat3, Model, NodeRef, SectionOrientation, Vec3};
 use dual::Dual;
 use loads::Measure;
@@ -41,7 +40,7 @@ use nalgebra::{Matrix3, Matrix6, SMatrix, SVector, Vector6};
 
 /// One beam as the loop reads it.
 #[derive(Debug, Clone)]
-struct BeamElement {
+pub struct BeamElement {
     id: u32,
     points: [usize; 2],
     /// The element frame at t = 0 (columns: chord, section y, section z).
@@ -55,7 +54,7 @@ struct BeamElement {
 
 /// Result of one beam's last evaluation.
 #[derive(Debug, Clone, Copy, Default)]
-struct BeamOut {
+pub struct BeamOut {
     loads: EndLoads,
     q: Vector6<f64>,
     /// Generalised forces, elastic plus damping.
@@ -65,11 +64,7 @@ struct BeamOut {
 }
 
 /// The beams of a model.
-#[derive(Debug, Clone)]
-pub struct BeamFamily {
-    elements: Vec<BeamElement>,
-    outs: Vec<BeamOut>,
-}
+pub type BeamFamily = KernelFamily<BeamElement>;
 
 /// The element frame at t = 0 of a beam from `a` to `b` with its section's y axis in
 /// the plane of the chord and `towards`.
@@ -81,16 +76,13 @@ pub fn initial_frame(a: &Vec3, b: &Vec3, towards: &Vec3) -> Mat3 {
 
 impl BeamFamily {
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
-        let elements: Vec<BeamElement> = model
+        let elements = model
             .elements
             .beams
             .iter()
             .map(|beam| element(model, beam, point_of))
             .collect();
-        BeamFamily {
-            outs: vec![BeamOut::default(); elements.len()],
-            elements,
-        }
+        KernelFamily::of(elements, ())
     }
 }
 
@@ -142,7 +134,7 @@ impl BeamElement {
 
     /// Loads and outputs into `o`; returns the damper power. In closed form (`loads`):
     /// the same q, B g' and B^T f as `deformation` gives, without forming B.
-    fn evaluate(&self, k: &Kinematics, o: &mut BeamOut) -> f64 {
+    fn evaluate_into(&self, k: &Kinematics, o: &mut BeamOut) -> f64 {
         let [p1, p2] = self.points;
         let (b1, b2) = (k.point_body[p1] as usize, k.point_body[p2] as usize);
         let m = Measure::new(
@@ -244,29 +236,37 @@ const CHANNELS: [Channel; 15] = [
     channel("strain_energy", Quantity::Energy),
 ];
 
-impl ElementFamily for BeamFamily {
-    element_list!("beam", "BM", elements);
+impl Kernel for BeamElement {
+    const KIND: FamilyKind = FamilyKind::Beam;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    type Shared = ();
+    type State = ();
+    type Out = BeamOut;
+    type Measures = [f64; 0];
 
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        for_each_element(k.parallel, &self.elements, &mut self.outs, |_, e, o| {
-            e.evaluate(k, o)
-        })
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        self.outs[i].loads.at(p)
+    fn points(&self) -> &[usize] {
+        &self.points
     }
 
-    fn energy(&self) -> f64 {
-        self.outs.iter().map(|o| o.energy).sum()
+    fn evaluate(&self, _: &(), k: &Kinematics, _: &(), o: &mut BeamOut) -> f64 {
+        self.evaluate_into(k, o)
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
+    fn point_loads(o: &BeamOut, p: usize) -> (Vec3, Vec3) {
+        o.loads.at(p)
     }
 
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.outs[i];
+    fn trial(_: &BeamOut) {}
+
+    fn energy(o: &BeamOut) -> f64 {
+        o.energy
+    }
+
+    fn output(&self, o: &BeamOut, out: &mut [f64]) {
         let (f, q) = (&o.f, &o.q);
         let shear_y = (f[ROTATION_Z1] + f[ROTATION_Z2]) / o.length;
         let shear_z = -(f[ROTATION_Y1] + f[ROTATION_Y2]) / o.length;
@@ -290,7 +290,7 @@ impl ElementFamily for BeamFamily {
         out[..values.len()].copy_from_slice(&values);
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        self.elements[i].tangent(k).write_into(t);
+    fn tangent_into(&self, _: &(), k: &Kinematics, _: &(), t: &mut Tangent) {
+        self.tangent(k).write_into(t);
     }
 }

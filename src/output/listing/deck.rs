@@ -3,7 +3,7 @@
 use super::super::channels::{Dim, UnitLabels};
 use super::super::num::Sci;
 use super::*;
-use crate::model::{DOF_NAMES, Extrapolation, Model, SpringLaw, TimeFunction};
+use crate::model::{DOF_NAMES, Extrapolation, Model, TimeFunction};
 use std::fmt::Write as _;
 use std::io::{self, Write};
 
@@ -197,75 +197,7 @@ impl<W: Write> Listing<W> {
             }
         }
 
-        writeln!(w)?;
-        writeln!(
-            w,
-            "  springs: {}  (tension positive; node ids are user ids)",
-            model.springs.len()
-        )?;
-        if !model.springs.is_empty() {
-            writeln!(w)?;
-            writeln!(
-                w,
-                "{:>ID_W$}{:>8}{:>8}  {:<12}{:<8}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}",
-                "id",
-                "node a",
-                "node b",
-                "action",
-                "law",
-                "k / curve",
-                "scale",
-                "damping",
-                "free length",
-                "slack"
-            )?;
-            writeln!(
-                w,
-                "{:>ID_W$}{:>8}{:>8}  {:<12}{:<8}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}{:>COL_W$}",
-                "",
-                "",
-                "",
-                "",
-                "",
-                u(l, Dim::Stiffness),
-                format!("[{}]", l.force),
-                u(l, Dim::Damping),
-                u(l, Dim::Length),
-                u(l, Dim::Length)
-            )?;
-            for s in &model.springs {
-                write!(
-                    w,
-                    "{:>ID_W$}{:>8}{:>8}  {:<12}",
-                    s.id,
-                    model.node_id(s.nodes[0]),
-                    model.node_id(s.nodes[1]),
-                    action_name(s.action)
-                )?;
-                match s.law {
-                    SpringLaw::Linear { stiffness } => {
-                        write!(w, "{:<8}{}{:>COL_W$}", "linear", Sci(stiffness), "-")?
-                    }
-                    SpringLaw::Tabulated { curve, scale } => write!(
-                        w,
-                        "{:<8}{:>COL_W$}{}",
-                        "curve",
-                        model.curves[curve].id,
-                        Sci(scale)
-                    )?,
-                }
-                writeln!(
-                    w,
-                    "{}{}{}",
-                    Sci(s.damping),
-                    Sci(s.free_length),
-                    Sci(s.slack)
-                )?;
-            }
-        }
-
-        super::elements::write_elements(w, model)?;
-        super::surfaces::write_surfaces(w, model)?;
+        super::elements::write_families(w, model, l)?;
         super::cross_sections::write_definitions(w, model)?;
 
         let tf_header = |w: &mut W, first: &str, second: &str| -> io::Result<()> {

@@ -9,16 +9,18 @@
 mod cross_sections;
 mod deck;
 mod elements;
+mod springs;
 mod surfaces;
 mod tables;
 
 use super::ResultSink;
 use super::channels::{
     BODY_CHANNELS, BODY_PEAK_CHANNELS, Dim, ENERGY_CHANNELS, NODE_CHANNELS, REACTION_CHANNELS,
-    SECTION_CHANNELS, SECTION_PREFIX, SPRING_CHANNELS, UnitLabels, dim_of,
+    SECTION_CHANNELS, SECTION_PREFIX, SPRING_CHANNELS, SPRING_PREFIX, UnitLabels, dim_of,
 };
 use super::check_state;
 use super::num::Sci;
+use crate::elements::FamilyKind;
 use crate::model::{Model, MotionKind, SpringAction, Vec3};
 use crate::output::families::FamilyLayout;
 use crate::state::{Due, State, Summary, Termination};
@@ -245,6 +247,12 @@ impl<W: Write> Listing<W> {
             let k = SECTION_CHANNELS.iter().position(|(n, _)| *n == q)?;
             return Some(c.section_peaks[x * SECTION_CHANNELS.len() + k]);
         }
+        if let Some(id) = item.strip_prefix(SPRING_PREFIX) {
+            let id: u32 = id.parse().ok()?;
+            let s = c.spring_ids.iter().position(|&x| x == id)?;
+            let k = SPRING_CHANNELS.iter().position(|(n, _)| *n == q)?;
+            return Some(c.spring_peaks[s * SPRING_CHANNELS.len() + k]);
+        }
         let (kind, id) = item.split_at_checked(1)?;
         let id: u32 = id.parse().ok()?;
         match kind {
@@ -258,11 +266,6 @@ impl<W: Write> Listing<W> {
                 }
                 let k = REACTION_CHANNELS.iter().position(|(n, _)| *n == q)?;
                 c.constrained[b].then(|| c.reaction_peaks[b * REACTION_CHANNELS.len() + k])
-            }
-            "S" => {
-                let s = c.spring_ids.iter().position(|&x| x == id)?;
-                let k = SPRING_CHANNELS.iter().position(|(n, _)| *n == q)?;
-                Some(c.spring_peaks[s * SPRING_CHANNELS.len() + k])
             }
             _ => None,
         }
@@ -355,7 +358,7 @@ impl<W: Write> ResultSink for Listing<W> {
             hdr_acc: table_header("body", &acc, &labels),
             hdr_react: table_header("body", &REACTION_CHANNELS, &labels),
             hdr_node: table_header("node", &NODE_CHANNELS, &labels),
-            hdr_spring: table_header("spring", &SPRING_CHANNELS, &labels),
+            hdr_spring: table_header(FamilyKind::Spring.name(), &SPRING_CHANNELS, &labels),
             hdr_energy: table_header("", &ENERGY_CHANNELS, &labels),
             hdr_section: table_header("section", &SECTION_CHANNELS, &labels),
             section_ids: model.sections.iter().map(|x| x.id).collect(),

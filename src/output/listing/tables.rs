@@ -3,8 +3,9 @@
 
 use super::super::channels::{
     BODY_CHANNELS, BODY_PEAK_CHANNELS, Dim, ENERGY_CHANNELS, NODE_CHANNELS, REACTION_CHANNELS,
-    SECTION_CHANNELS, SECTION_PREFIX, SPRING_CHANNELS, UnitLabels, body_value, energy_value,
-    largest_energy, node_value, reaction_value, relative_error, section_value, spring_value,
+    SECTION_CHANNELS, SECTION_PREFIX, SPRING_CHANNELS, SPRING_PREFIX, UnitLabels, body_value,
+    energy_value, largest_energy, node_value, reaction_value, relative_error, section_value,
+    spring_value,
 };
 use super::super::num::Sci;
 use super::*;
@@ -292,7 +293,7 @@ impl<W: Write> Listing<W> {
             for (i, (q, dim)) in SPRING_CHANNELS.iter().enumerate() {
                 row(
                     w,
-                    &format!("S{id}.{q}"),
+                    &format!("{SPRING_PREFIX}{id}.{q}"),
                     c.labels.of(*dim),
                     &c.spring_peaks[k * ns + i],
                 )?;

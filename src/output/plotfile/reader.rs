@@ -219,10 +219,10 @@ impl<R: BufRead> Parser<R> {
         let mut springs = Vec::with_capacity(n.min(1 << 16));
         for k in 0..n {
             let rest = self.expect(
-                "spring",
-                &format!("'spring <id> <end> <end>' ({} of {n})", k + 1),
+                SPRING.header,
+                &format!("'{} <id> <end> <end>' ({} of {n})", SPRING.header, k + 1),
             )?;
-            let f = self.fields(&rest, "spring", &["id", "end", "end"])?;
+            let f = self.fields(&rest, SPRING.header, &["id", "end", "end"])?;
             let id = self.integer(f[0], "the spring id")?;
             let mut ends = [PlotEnd::Body(0); 2];
             for (e, s) in ends.iter_mut().zip(&f[1..]) {
@@ -367,7 +367,9 @@ impl<R: BufRead> Parser<R> {
             )?;
             let f = self.fields(&rest, "family", &["name", "prefix", "elements", "channels"])?;
             let (name, prefix) = (f[0].to_string(), f[1].to_string());
-            if !FAMILIES.contains(&(f[0], f[1])) {
+            let Some(kind) =
+                FamilyKind::of_name(f[0]).filter(|k| k.prefix() == f[1] && k.is_element_family())
+            else {
                 let known: Vec<String> = FAMILIES.iter().map(|(n, p)| format!("{n} {p}")).collect();
                 return Err(self.err(format!(
                     "expected a family name and prefix ({}), found '{} {}'",
@@ -375,7 +377,7 @@ impl<R: BufRead> Parser<R> {
                     shorten(f[0]),
                     shorten(f[1])
                 )));
-            }
+            };
             if families.iter().any(|x: &PlotFamily| x.name == name) {
                 return Err(self.err(format!("family {name} is listed twice")));
             }
@@ -405,17 +407,18 @@ impl<R: BufRead> Parser<R> {
             }
             let mut elements = Vec::with_capacity(ne.min(1 << 16));
             for e in 0..ne {
+                let record = kind.info().plot.header;
                 let rest = self.expect(
-                    "element",
+                    record,
                     &format!(
-                        "'element <id> <end> <end> [<end> ...]' ({} of {ne} of family {name})",
+                        "'{record} <id> <end> <end> [<end> ...]' ({} of {ne} of family {name})",
                         e + 1
                     ),
                 )?;
                 let g: Vec<&str> = rest.split_ascii_whitespace().collect();
                 if g.len() < 3 || g.len() > 1 + MAX_POINTS {
                     return Err(self.err(format!(
-                        "expected an id and 2 to {MAX_POINTS} ends after 'element', found {} fields",
+                        "expected an id and 2 to {MAX_POINTS} ends after '{record}', found {} fields",
                         g.len()
                     )));
                 }
@@ -428,6 +431,7 @@ impl<R: BufRead> Parser<R> {
                 elements.push(PlotElement { id, ends });
             }
             families.push(PlotFamily {
+                kind,
                 name,
                 prefix,
                 channels,
@@ -559,8 +563,9 @@ impl<R: BufRead> Parser<R> {
             }
         }
         for s in h.springs {
-            let rest = self.expect("s", &ctx(format!("'s {} <force>'", s.id)))?;
-            let f = self.fields(&rest, "s", &["id", "force"])?;
+            let word = SPRING.frame;
+            let rest = self.expect(word, &ctx(format!("'{word} {} <force>'", s.id)))?;
+            let f = self.fields(&rest, word, &["id", "force"])?;
             self.check_id(f[0], s.id, "spring")?;
             frame
                 .spring_forces
@@ -573,11 +578,12 @@ impl<R: BufRead> Parser<R> {
             names.extend(fam.channels.iter().map(|c| c.name.as_str()));
             for e in &fam.elements {
                 let label = format!("{}{}", fam.prefix, e.id);
+                let word = fam.kind.info().plot.frame;
                 let rest = self.expect(
-                    "e",
-                    &ctx(format!("'e {label}' and its {nc} channel values")),
+                    word,
+                    &ctx(format!("'{word} {label}' and its {nc} channel values")),
                 )?;
-                let f = self.fields(&rest, "e", &names)?;
+                let f = self.fields(&rest, word, &names)?;
                 if f[0] != label {
                     return Err(self.err(format!(
                         "expected element {label} (header order), found element {}",

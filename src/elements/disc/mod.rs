@@ -13,17 +13,19 @@
 //! flexion_moment, axial_rotation_moment: resisting positive rotation); the elastic
 //! energy.
 
-use super::disc_law::DiscLaw;
-use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, element_list,
-    for_each_element, stiffening_ratio,
-};
+pub mod law;
+
+use super::family::{Channel, EndLoads, Kinematics, Quantity, Tangent, channel};
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use super::relative_motion::{Reference, RelativeMotion};
 use crate::model::{Model, NodeRef, Vec3};
+use law::DiscLaw;
 use nalgebra::{Matrix6, Vector6};
 
+/// One disc as the loop reads it.
 #[derive(Debug, Clone, PartialEq)]
-struct Element {
+pub struct DiscElement {
     id: u32,
     points: [usize; 2],
     reference: Reference,
@@ -32,25 +34,20 @@ struct Element {
 
 /// One element's results of the last evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-struct Out {
+pub struct DiscOut {
     loads: EndLoads,
     q: Vector6<f64>,
     g: Vector6<f64>,
     energy: f64,
-    /// dY/dX of each degree of freedom at the last evaluation.
+    /// dY/dX of each degree of freedom at the last evaluation (the measures of
+    /// `stiffening`, whose reference at t = 0 is the slopes at zero displacement).
     slopes: [f64; 6],
 }
 
-#[derive(Debug, Clone, PartialEq)]
-pub struct DiscFamily {
-    elements: Vec<Element>,
-    outs: Vec<Out>,
-    /// Slopes of each element's degrees of freedom when the critical step was last
-    /// estimated (`mark_stiffness`; at t = 0 those at zero displacement).
-    reference_slopes: Vec<[f64; 6]>,
-}
+/// The discs of a model.
+pub type DiscFamily = KernelFamily<DiscElement>;
 
-static CHANNELS: [Channel; 13] = [
+const CHANNELS: [Channel; 13] = [
     channel("shear_x", Quantity::Length),
     channel("shear_y", Quantity::Length),
     channel("axial", Quantity::Length),
@@ -69,11 +66,11 @@ static CHANNELS: [Channel; 13] = [
 impl DiscFamily {
     /// The model's discs; `point_of` gives a node's point index.
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
-        let elements: Vec<Element> = model
+        let elements: Vec<DiscElement> = model
             .elements
             .discs
             .iter()
-            .map(|d| Element {
+            .map(|d| DiscElement {
                 id: d.id,
                 points: d.nodes.map(point_of),
                 reference: Reference::new(
@@ -94,89 +91,81 @@ impl DiscFamily {
                 s
             })
             .collect();
-        DiscFamily {
-            outs: vec![Out::default(); elements.len()],
-            elements,
-            reference_slopes,
-        }
-    }
-
-    fn motion(e: &Element, k: &Kinematics) -> RelativeMotion {
-        RelativeMotion::of_points(&e.reference, k, e.points)
+        KernelFamily::of(elements, ()).with_reference(reference_slopes)
     }
 }
 
-impl ElementFamily for DiscFamily {
-    element_list!("disc", "DS", elements);
+impl DiscElement {
+    fn motion(&self, k: &Kinematics) -> RelativeMotion {
+        RelativeMotion::of_points(&self.reference, k, self.points)
+    }
+}
 
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        let curves = k.curves;
-        for_each_element(k.parallel, &self.elements, &mut self.outs, |_, e, o| {
-            let rm = Self::motion(e, k);
-            let mut g = Vector6::zeros();
-            let (mut energy, mut power) = (0.0, 0.0);
-            let mut slopes = [0.0; 6];
-            for (d, law) in e.law.dofs.iter().enumerate() {
-                let (y, slope, w) = law.elastic.eval(curves, rm.q[d]);
-                slopes[d] = slope;
-                let viscous = law.damping * rm.rate[d];
-                g[d] = y + viscous;
-                energy += w;
-                power += viscous * rm.rate[d];
-            }
-            *o = Out {
-                loads: rm.loads(&g),
-                q: rm.q,
-                g,
-                energy,
-                slopes,
-            };
-            power
-        })
+impl Kernel for DiscElement {
+    const KIND: FamilyKind = FamilyKind::Disc;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    type Shared = ();
+    type State = ();
+    type Out = DiscOut;
+    type Measures = [f64; 6];
+
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        self.outs[i].loads.at(p)
+    fn points(&self) -> &[usize] {
+        &self.points
     }
 
-    fn energy(&self) -> f64 {
-        self.outs.iter().map(|o| o.energy).sum()
-    }
-
-    fn stiffening(&self) -> f64 {
-        let mut ratio: f64 = 1.0;
-        for (o, reference) in self.outs.iter().zip(&self.reference_slopes) {
-            for (&now, &then) in o.slopes.iter().zip(reference) {
-                ratio = ratio.max(stiffening_ratio(now, then));
-            }
+    fn evaluate(&self, _: &(), k: &Kinematics, _: &(), o: &mut DiscOut) -> f64 {
+        let rm = self.motion(k);
+        let mut g = Vector6::zeros();
+        let (mut energy, mut power) = (0.0, 0.0);
+        let mut slopes = [0.0; 6];
+        for (d, law) in self.law.dofs.iter().enumerate() {
+            let (y, slope, w) = law.elastic.eval(k.curves, rm.q[d]);
+            slopes[d] = slope;
+            let viscous = law.damping * rm.rate[d];
+            g[d] = y + viscous;
+            energy += w;
+            power += viscous * rm.rate[d];
         }
-        ratio
+        *o = DiscOut {
+            loads: rm.loads(&g),
+            q: rm.q,
+            g,
+            energy,
+            slopes,
+        };
+        power
     }
 
-    fn mark_stiffness(&mut self) {
-        for (o, reference) in self.outs.iter().zip(&mut self.reference_slopes) {
-            *reference = o.slopes;
-        }
+    fn point_loads(o: &DiscOut, p: usize) -> (Vec3, Vec3) {
+        o.loads.at(p)
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
+    fn trial(_: &DiscOut) {}
+
+    fn energy(o: &DiscOut) -> f64 {
+        o.energy
     }
 
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.outs[i];
+    fn measures(&self, o: &DiscOut) -> [f64; 6] {
+        o.slopes
+    }
+
+    fn output(&self, o: &DiscOut, out: &mut [f64]) {
         out[..6].copy_from_slice(o.q.as_slice());
         out[6..12].copy_from_slice(o.g.as_slice());
         out[12] = o.energy;
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        let e = &self.elements[i];
-        let rm = Self::motion(e, k);
+    fn tangent_into(&self, _: &(), k: &Kinematics, _: &(), t: &mut Tangent) {
+        let rm = self.motion(k);
         let q: [f64; 6] = rm.q.into();
         let rate: [f64; 6] = rm.rate.into();
-        let g = Vector6::from(e.law.forces(k.curves, &q, &rate));
-        let (stiffness, damping) = e.law.tangent(k.curves, &q);
+        let g = Vector6::from(self.law.forces(k.curves, &q, &rate));
+        let (stiffness, damping) = self.law.tangent(k.curves, &q);
         rm.tangent(
             &Matrix6::from_diagonal(&Vector6::from(stiffness)),
             &Matrix6::from_diagonal(&Vector6::from(damping)),

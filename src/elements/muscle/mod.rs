@@ -14,15 +14,20 @@
 //! (trapezoid of F over each step's change of x2), is the `active_work` channel and the
 //! family's `actuator_work`, which the solver's balance counts as external work.
 
+pub mod law;
+
+pub use law::{LinearMuscle, MuscleState, MuscleUpdate};
+
 use super::family::{
-    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
-    channel, element_list, for_each_element,
+    Channel, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent, channel,
 };
-use super::muscle::{LinearMuscle, MuscleState, MuscleUpdate};
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use crate::model::{Curve, Model, NodeRef, TimeFunction, Vec3};
 
+/// One muscle as the loop reads it.
 #[derive(Debug, Clone, Copy)]
-struct Element {
+pub struct MuscleElement {
     id: u32,
     points: [usize; 2],
     law: LinearMuscle,
@@ -30,7 +35,7 @@ struct Element {
     free_length: f64,
 }
 
-impl Element {
+impl MuscleElement {
     fn active(&self, curves: &[Curve], t: f64) -> f64 {
         self.active.map_or(0.0, |f| f.eval(curves, t))
     }
@@ -38,14 +43,14 @@ impl Element {
 
 /// What is committed per muscle: the kernel's state and the generator's work so far.
 #[derive(Debug, Clone, Copy, Default)]
-struct Committed {
+pub struct Committed {
     state: MuscleState,
     active_work: f64,
 }
 
 /// The last evaluation of one muscle.
 #[derive(Debug, Clone, Copy, Default)]
-struct MuscleOut {
+pub struct MuscleOut {
     length: f64,
     u: Vec3,
     rate: f64,
@@ -69,20 +74,16 @@ const CHANNELS: [Channel; 10] = [
     channel("active_work", Quantity::Energy),
 ];
 
-pub struct MuscleFamily {
-    elements: Vec<Element>,
-    committed: Vec<Committed>,
-    out: Vec<MuscleOut>,
-    energy: f64,
-}
+/// The muscles of a model.
+pub type MuscleFamily = KernelFamily<MuscleElement>;
 
 impl MuscleFamily {
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
-        let elements: Vec<Element> = model
+        let elements = model
             .elements
             .muscles
             .iter()
-            .map(|m| Element {
+            .map(|m| MuscleElement {
                 id: m.id,
                 points: [point_of(m.nodes[0]), point_of(m.nodes[1])],
                 law: LinearMuscle {
@@ -95,75 +96,68 @@ impl MuscleFamily {
                 free_length: m.free_length,
             })
             .collect();
-        let n = elements.len();
-        MuscleFamily {
-            elements,
-            // At rest at t = 0: node, series element and generator work zero.
-            committed: vec![Committed::default(); n],
-            out: vec![MuscleOut::default(); n],
-            energy: 0.0,
-        }
+        // At rest at t = 0 (the default state): node, series element and generator
+        // work zero.
+        KernelFamily::of(elements, ())
     }
 }
 
-/// One muscle's evaluation from its committed state; returns its dissipated power.
-fn evaluate_muscle(k: &Kinematics, m: &Element, committed: &Committed, out: &mut MuscleOut) -> f64 {
-    let (length, u, rate) = axial(k, m.points);
-    let elongation = length - m.free_length;
-    let active = m.active(k.curves, k.time);
-    let s0 = &committed.state;
-    let (state, update) = m.law.update(s0, elongation, rate, active, k.dt);
-    // Trapezoid of F over the step's change of x2 (zero when dt = 0: x2 is unchanged).
-    let active_work = committed.active_work + 0.5 * (s0.active + active) * (state.node - s0.node);
-    *out = MuscleOut {
-        length,
-        u,
-        rate,
-        elongation,
-        update,
-        trial: Committed { state, active_work },
-        energy: m.law.energy(&state),
-    };
-    m.law.dissipation(&update)
-}
+impl Kernel for MuscleElement {
+    const KIND: FamilyKind = FamilyKind::Muscle;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    const ACTUATED: bool = true;
+    type Shared = ();
+    type State = Committed;
+    type Out = MuscleOut;
+    type Measures = [f64; 0];
 
-impl ElementFamily for MuscleFamily {
-    element_list!("muscle", "MU", elements);
-
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        let committed = &self.committed;
-        let power = for_each_element(k.parallel, &self.elements, &mut self.out, |i, m, out| {
-            evaluate_muscle(k, m, &committed[i], out)
-        });
-        self.energy = self.out.iter().map(|o| o.energy).sum();
-        power
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        let o = &self.out[i];
+    fn points(&self) -> &[usize] {
+        &self.points
+    }
+
+    /// From the committed state; returns the dissipated power.
+    fn evaluate(&self, _: &(), k: &Kinematics, committed: &Committed, out: &mut MuscleOut) -> f64 {
+        let (length, u, rate) = axial(k, self.points);
+        let elongation = length - self.free_length;
+        let active = self.active(k.curves, k.time);
+        let s0 = &committed.state;
+        let (state, update) = self.law.update(s0, elongation, rate, active, k.dt);
+        // Trapezoid of F over the step's change of x2 (zero when dt = 0: x2 is unchanged).
+        let active_work =
+            committed.active_work + 0.5 * (s0.active + active) * (state.node - s0.node);
+        *out = MuscleOut {
+            length,
+            u,
+            rate,
+            elongation,
+            update,
+            trial: Committed { state, active_work },
+            energy: self.law.energy(&state),
+        };
+        self.law.dissipation(&update)
+    }
+
+    fn point_loads(o: &MuscleOut, p: usize) -> (Vec3, Vec3) {
         axial_loads(o.update.tension, &o.u).at(p)
     }
 
-    fn commit(&mut self) {
-        for (c, o) in self.committed.iter_mut().zip(&self.out) {
-            *c = o.trial;
-        }
+    fn trial(o: &MuscleOut) -> Committed {
+        o.trial
     }
 
-    fn energy(&self) -> f64 {
-        self.energy
+    fn energy(o: &MuscleOut) -> f64 {
+        o.energy
     }
 
-    fn actuator_work(&self) -> f64 {
-        self.out.iter().map(|o| o.trial.active_work).sum()
+    fn actuator_work(o: &MuscleOut) -> f64 {
+        o.trial.active_work
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
-    }
-
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.out[i];
+    fn output(&self, o: &MuscleOut, out: &mut [f64]) {
         out.copy_from_slice(&[
             o.length,
             o.elongation,
@@ -178,16 +172,15 @@ impl ElementFamily for MuscleFamily {
         ]);
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        let m = &self.elements[i];
+    fn tangent_into(&self, shared: &(), k: &Kinematics, committed: &Committed, t: &mut Tangent) {
         let mut o = MuscleOut::default();
-        evaluate_muscle(k, m, &self.committed[i], &mut o);
+        self.evaluate(shared, k, committed, &mut o);
         let (stiffness, damping) = if o.update.slack {
             (0.0, 0.0)
         } else {
-            m.law.tangent(k.dt)
+            self.law.tangent(k.dt)
         };
-        let dv = k.vel[m.points[1]] - k.vel[m.points[0]];
+        let dv = k.vel[self.points[1]] - k.vel[self.points[0]];
         axial_tangent(o.update.tension, stiffness, damping, o.length, &o.u, &dv).write_into(t);
     }
 }

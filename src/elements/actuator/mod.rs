@@ -10,13 +10,15 @@
 //! at constant speed). A passive leg (no stroke) keeps L0.
 
 use super::family::{
-    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
-    channel, element_list, for_each_element,
+    Channel, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent, channel,
 };
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use crate::model::{Curve, Model, NodeRef, TimeFunction, Vec3};
 
+/// One leg as the loop reads it.
 #[derive(Debug, Clone, Copy)]
-struct Element {
+pub struct Leg {
     id: u32,
     points: [usize; 2],
     stiffness: f64,
@@ -25,7 +27,7 @@ struct Element {
     free_length: f64,
 }
 
-impl Element {
+impl Leg {
     /// The prescribed length L(t) and its rate.
     fn prescribed(&self, curves: &[Curve], t: f64) -> (f64, f64) {
         match self.stroke {
@@ -43,7 +45,7 @@ impl Element {
 
 /// What is committed per leg: the prescribed length, the force and the work so far.
 #[derive(Debug, Clone, Copy, Default)]
-struct Committed {
+pub struct Committed {
     prescribed: f64,
     force: f64,
     work: f64,
@@ -51,7 +53,7 @@ struct Committed {
 
 /// The last evaluation of one leg.
 #[derive(Debug, Clone, Copy, Default)]
-struct LegOut {
+pub struct LegOut {
     length: f64,
     u: Vec3,
     rate: f64,
@@ -74,20 +76,16 @@ const CHANNELS: [Channel; 8] = [
     channel("energy", Quantity::Energy),
 ];
 
-pub struct ActuatorFamily {
-    elements: Vec<Element>,
-    committed: Vec<Committed>,
-    out: Vec<LegOut>,
-    energy: f64,
-}
+/// The actuated legs of a model.
+pub type ActuatorFamily = KernelFamily<Leg>;
 
 impl ActuatorFamily {
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
-        let elements: Vec<Element> = model
+        let elements: Vec<Leg> = model
             .elements
             .actuators
             .iter()
-            .map(|a| Element {
+            .map(|a| Leg {
                 id: a.id,
                 points: [point_of(a.nodes[0]), point_of(a.nodes[1])],
                 stiffness: a.stiffness,
@@ -104,78 +102,69 @@ impl ActuatorFamily {
                 ..Committed::default()
             })
             .collect();
-        let n = elements.len();
-        ActuatorFamily {
-            elements,
-            committed,
-            out: vec![LegOut::default(); n],
-            energy: 0.0,
-        }
+        KernelFamily::of(elements, ()).with_states(committed)
     }
 }
 
-/// One leg's evaluation; returns its dissipated power.
-fn evaluate_leg(k: &Kinematics, a: &Element, committed: &Committed, out: &mut LegOut) -> f64 {
-    let (length, u, rate) = axial(k, a.points);
-    let (prescribed, prescribed_rate) = a.prescribed(k.curves, k.time);
-    let (error, slip) = (length - prescribed, rate - prescribed_rate);
-    let force = a.stiffness * error + a.damping * slip;
-    let work =
-        committed.work - 0.5 * (committed.force + force) * (prescribed - committed.prescribed);
-    *out = LegOut {
-        length,
-        u,
-        rate,
-        prescribed,
-        prescribed_rate,
-        force,
-        energy: 0.5 * a.stiffness * error * error,
-        trial: Committed {
+impl Kernel for Leg {
+    const KIND: FamilyKind = FamilyKind::Actuator;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    const ACTUATED: bool = true;
+    type Shared = ();
+    type State = Committed;
+    type Out = LegOut;
+    type Measures = [f64; 0];
+
+    fn id(&self) -> u32 {
+        self.id
+    }
+
+    fn points(&self) -> &[usize] {
+        &self.points
+    }
+
+    /// From the committed state; returns the dissipated power.
+    fn evaluate(&self, _: &(), k: &Kinematics, committed: &Committed, out: &mut LegOut) -> f64 {
+        let (length, u, rate) = axial(k, self.points);
+        let (prescribed, prescribed_rate) = self.prescribed(k.curves, k.time);
+        let (error, slip) = (length - prescribed, rate - prescribed_rate);
+        let force = self.stiffness * error + self.damping * slip;
+        let work =
+            committed.work - 0.5 * (committed.force + force) * (prescribed - committed.prescribed);
+        *out = LegOut {
+            length,
+            u,
+            rate,
             prescribed,
+            prescribed_rate,
             force,
-            work,
-        },
-    };
-    a.damping * slip * slip
-}
-
-impl ElementFamily for ActuatorFamily {
-    element_list!("actuator", "AC", elements);
-
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        let committed = &self.committed;
-        let power = for_each_element(k.parallel, &self.elements, &mut self.out, |i, a, out| {
-            evaluate_leg(k, a, &committed[i], out)
-        });
-        self.energy = self.out.iter().map(|o| o.energy).sum();
-        power
+            energy: 0.5 * self.stiffness * error * error,
+            trial: Committed {
+                prescribed,
+                force,
+                work,
+            },
+        };
+        self.damping * slip * slip
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        let o = &self.out[i];
+    fn point_loads(o: &LegOut, p: usize) -> (Vec3, Vec3) {
         axial_loads(o.force, &o.u).at(p)
     }
 
-    fn commit(&mut self) {
-        for (c, o) in self.committed.iter_mut().zip(&self.out) {
-            *c = o.trial;
-        }
+    fn trial(o: &LegOut) -> Committed {
+        o.trial
     }
 
-    fn energy(&self) -> f64 {
-        self.energy
+    fn energy(o: &LegOut) -> f64 {
+        o.energy
     }
 
-    fn actuator_work(&self) -> f64 {
-        self.out.iter().map(|o| o.trial.work).sum()
+    fn actuator_work(o: &LegOut) -> f64 {
+        o.trial.work
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
-    }
-
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.out[i];
+    fn output(&self, o: &LegOut, out: &mut [f64]) {
         out.copy_from_slice(&[
             o.length,
             o.prescribed,
@@ -188,11 +177,10 @@ impl ElementFamily for ActuatorFamily {
         ]);
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        let a = &self.elements[i];
+    fn tangent_into(&self, shared: &(), k: &Kinematics, committed: &Committed, t: &mut Tangent) {
         let mut o = LegOut::default();
-        evaluate_leg(k, a, &self.committed[i], &mut o);
-        let dv = k.vel[a.points[1]] - k.vel[a.points[0]];
-        axial_tangent(o.force, a.stiffness, a.damping, o.length, &o.u, &dv).write_into(t);
+        self.evaluate(shared, k, committed, &mut o);
+        let dv = k.vel[self.points[1]] - k.vel[self.points[0]];
+        axial_tangent(o.force, self.stiffness, self.damping, o.length, &o.u, &dv).write_into(t);
     }
 }

@@ -22,7 +22,7 @@
 //! solid, whose law the passive muscle with B2 = 0 is (k1 = K_LT, k2 = K_SE, c = B1).
 //! With F = 0 the static law is T = K_SE K_LT / (K_SE + K_LT) e.
 
-use super::relaxation::{gain, relax, relax_kelvin};
+use crate::elements::relaxation::{gain, relax, relax_kelvin};
 
 /// Parameters of one muscle (all >= 0, K_SE + K_LT > 0).
 #[derive(Debug, Clone, Copy, PartialEq)]

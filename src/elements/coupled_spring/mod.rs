@@ -13,16 +13,16 @@
 //! resistance, positive against positive q: the load on the second body is -g); the
 //! elastic energy.
 
-use super::family::{
-    Channel, ElementFamily, EndLoads, Kinematics, Quantity, Tangent, channel, element_list,
-    for_each_element,
-};
+use super::family::{Channel, EndLoads, Kinematics, Quantity, Tangent, channel};
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use super::relative_motion::{Reference, RelativeMotion};
 use crate::model::{Model, NodeRef, Vec3};
 use nalgebra::{Matrix6, Vector6};
 
+/// One coupled spring as the loop reads it.
 #[derive(Debug, Clone, PartialEq)]
-struct Element {
+pub struct CoupledSpringElement {
     id: u32,
     points: [usize; 2],
     reference: Reference,
@@ -32,20 +32,17 @@ struct Element {
 
 /// One element's results of the last evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-struct Out {
+pub struct CoupledSpringOut {
     loads: EndLoads,
     q: Vector6<f64>,
     g: Vector6<f64>,
     energy: f64,
 }
 
-#[derive(Debug, Clone, PartialEq)]
-pub struct CoupledSpringFamily {
-    elements: Vec<Element>,
-    outs: Vec<Out>,
-}
+/// The coupled springs of a model.
+pub type CoupledSpringFamily = KernelFamily<CoupledSpringElement>;
 
-static CHANNELS: [Channel; 13] = [
+const CHANNELS: [Channel; 13] = [
     channel("dx", Quantity::Length),
     channel("dy", Quantity::Length),
     channel("dz", Quantity::Length),
@@ -64,11 +61,11 @@ static CHANNELS: [Channel; 13] = [
 impl CoupledSpringFamily {
     /// The model's coupled springs; `point_of` gives a node's point index.
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
-        let elements: Vec<Element> = model
+        let elements = model
             .elements
             .coupled_springs
             .iter()
-            .map(|s| Element {
+            .map(|s| CoupledSpringElement {
                 id: s.id,
                 points: s.nodes.map(point_of),
                 reference: Reference::new(
@@ -80,14 +77,13 @@ impl CoupledSpringFamily {
                 damping: s.damping,
             })
             .collect();
-        CoupledSpringFamily {
-            outs: vec![Out::default(); elements.len()],
-            elements,
-        }
+        KernelFamily::of(elements, ())
     }
+}
 
-    fn motion(e: &Element, k: &Kinematics) -> RelativeMotion {
-        RelativeMotion::of_points(&e.reference, k, e.points)
+impl CoupledSpringElement {
+    fn motion(&self, k: &Kinematics) -> RelativeMotion {
+        RelativeMotion::of_points(&self.reference, k, self.points)
     }
 }
 
@@ -102,48 +98,55 @@ fn dot(a: &Vector6<f64>, b: &Vector6<f64>) -> f64 {
     (0..6).fold(0.0, |sum, i| sum + a[i] * b[i])
 }
 
-impl ElementFamily for CoupledSpringFamily {
-    element_list!("spring6", "CS", elements);
+impl Kernel for CoupledSpringElement {
+    const KIND: FamilyKind = FamilyKind::CoupledSpring;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    type Shared = ();
+    type State = ();
+    type Out = CoupledSpringOut;
+    type Measures = [f64; 0];
 
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        for_each_element(k.parallel, &self.elements, &mut self.outs, |_, e, o| {
-            let rm = Self::motion(e, k);
-            let elastic = times(&e.stiffness, &rm.q);
-            let viscous = times(&e.damping, &rm.rate);
-            let g = elastic + viscous;
-            *o = Out {
-                loads: rm.loads(&g),
-                q: rm.q,
-                g,
-                energy: 0.5 * dot(&rm.q, &elastic),
-            };
-            dot(&viscous, &rm.rate)
-        })
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        self.outs[i].loads.at(p)
+    fn points(&self) -> &[usize] {
+        &self.points
     }
 
-    fn energy(&self) -> f64 {
-        self.outs.iter().map(|o| o.energy).sum()
+    fn evaluate(&self, _: &(), k: &Kinematics, _: &(), o: &mut CoupledSpringOut) -> f64 {
+        let rm = self.motion(k);
+        let elastic = times(&self.stiffness, &rm.q);
+        let viscous = times(&self.damping, &rm.rate);
+        let g = elastic + viscous;
+        *o = CoupledSpringOut {
+            loads: rm.loads(&g),
+            q: rm.q,
+            g,
+            energy: 0.5 * dot(&rm.q, &elastic),
+        };
+        dot(&viscous, &rm.rate)
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
+    fn point_loads(o: &CoupledSpringOut, p: usize) -> (Vec3, Vec3) {
+        o.loads.at(p)
     }
 
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.outs[i];
+    fn trial(_: &CoupledSpringOut) {}
+
+    fn energy(o: &CoupledSpringOut) -> f64 {
+        o.energy
+    }
+
+    fn output(&self, o: &CoupledSpringOut, out: &mut [f64]) {
         out[..6].copy_from_slice(o.q.as_slice());
         out[6..12].copy_from_slice(o.g.as_slice());
         out[12] = o.energy;
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        let e = &self.elements[i];
-        let rm = Self::motion(e, k);
-        let g = e.stiffness * rm.q + e.damping * rm.rate;
-        rm.tangent(&e.stiffness, &e.damping, &g).write_into(t);
+    fn tangent_into(&self, _: &(), k: &Kinematics, _: &(), t: &mut Tangent) {
+        let rm = self.motion(k);
+        let g = self.stiffness * rm.q + self.damping * rm.rate;
+        rm.tangent(&self.stiffness, &self.damping, &g).write_into(t);
     }
 }

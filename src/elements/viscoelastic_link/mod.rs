@@ -10,16 +10,19 @@
 //! together); no moments. Stored energy k1 r1^2 / 2 + f^2 / (2 k2), dissipated power
 //! c r1'^2 with c r1' = f - k1 r1.
 
+pub mod three_parameter;
+
 use super::family::{
-    Channel, ElementFamily, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent,
-    channel, element_list, for_each_element,
+    Channel, Kinematics, Quantity, Tangent, axial, axial_loads, axial_tangent, channel,
 };
-use super::three_parameter::{ThreeParameterSolid, ThreeParameterState};
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use crate::model::{Model, NodeRef, Vec3};
+use three_parameter::{ThreeParameterSolid, ThreeParameterState};
 
 /// One link: its points and law.
 #[derive(Debug, Clone, Copy)]
-struct Link {
+pub struct Link {
     id: u32,
     points: [usize; 2],
     solid: ThreeParameterSolid,
@@ -28,7 +31,7 @@ struct Link {
 
 /// The last evaluation of one link.
 #[derive(Debug, Clone, Copy, Default)]
-struct LinkOut {
+pub struct LinkOut {
     length: f64,
     u: Vec3,
     rate: f64,
@@ -50,16 +53,12 @@ const CHANNELS: [Channel; 7] = [
     channel("energy", Quantity::Energy),
 ];
 
-pub struct ViscoelasticLinkFamily {
-    links: Vec<Link>,
-    committed: Vec<ThreeParameterState>,
-    out: Vec<LinkOut>,
-    energy: f64,
-}
+/// The three-parameter solids of a model.
+pub type ViscoelasticLinkFamily = KernelFamily<Link>;
 
 impl ViscoelasticLinkFamily {
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
-        let links: Vec<Link> = model
+        let links = model
             .elements
             .viscoelastic_links
             .iter()
@@ -75,76 +74,66 @@ impl ViscoelasticLinkFamily {
                 free_length: l.free_length,
             })
             .collect();
-        let n = links.len();
-        ViscoelasticLinkFamily {
-            links,
-            // The junction starts at rest at r1 = 0: an elongation at t = 0 is a step
-            // applied at t = 0, carried by k2 alone.
-            committed: vec![ThreeParameterState::default(); n],
-            out: vec![LinkOut::default(); n],
-            energy: 0.0,
-        }
+        // The junction starts at rest at r1 = 0 (the default state): an elongation at
+        // t = 0 is a step applied at t = 0, carried by k2 alone.
+        KernelFamily::of(links, ())
     }
 }
 
-/// One link's evaluation from its committed state; returns its dissipated power.
-fn evaluate_link(
-    k: &Kinematics,
-    link: &Link,
-    committed: &ThreeParameterState,
-    out: &mut LinkOut,
-) -> f64 {
-    let (length, u, rate) = axial(k, link.points);
-    let elongation = length - link.free_length;
-    let mut state = *committed;
-    let force = link.solid.advance(&mut state, elongation, k.dt);
-    *out = LinkOut {
-        length,
-        u,
-        rate,
-        elongation,
-        force,
-        state,
-        kelvin_rate: link.solid.kelvin_rate(&state, force),
-        energy: link.solid.energy(&state, force),
-    };
-    link.solid.dissipation(&state, force)
-}
+impl Kernel for Link {
+    const KIND: FamilyKind = FamilyKind::ViscoelasticLink;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    type Shared = ();
+    type State = ThreeParameterState;
+    type Out = LinkOut;
+    type Measures = [f64; 0];
 
-impl ElementFamily for ViscoelasticLinkFamily {
-    element_list!("solid3", "VL", links);
-
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        let committed = &self.committed;
-        let power = for_each_element(k.parallel, &self.links, &mut self.out, |i, link, out| {
-            evaluate_link(k, link, &committed[i], out)
-        });
-        // Energy in element order on this thread (the same bits serial or parallel).
-        self.energy = self.out.iter().map(|o| o.energy).sum();
-        power
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        let o = &self.out[i];
+    fn points(&self) -> &[usize] {
+        &self.points
+    }
+
+    /// From the committed junction state; returns the dissipated power.
+    fn evaluate(
+        &self,
+        _: &(),
+        k: &Kinematics,
+        committed: &ThreeParameterState,
+        out: &mut LinkOut,
+    ) -> f64 {
+        let (length, u, rate) = axial(k, self.points);
+        let elongation = length - self.free_length;
+        let mut state = *committed;
+        let force = self.solid.advance(&mut state, elongation, k.dt);
+        *out = LinkOut {
+            length,
+            u,
+            rate,
+            elongation,
+            force,
+            state,
+            kelvin_rate: self.solid.kelvin_rate(&state, force),
+            energy: self.solid.energy(&state, force),
+        };
+        self.solid.dissipation(&state, force)
+    }
+
+    fn point_loads(o: &LinkOut, p: usize) -> (Vec3, Vec3) {
         axial_loads(o.force, &o.u).at(p)
     }
 
-    fn commit(&mut self) {
-        for (c, o) in self.committed.iter_mut().zip(&self.out) {
-            *c = o.state;
-        }
+    fn trial(o: &LinkOut) -> ThreeParameterState {
+        o.state
     }
 
-    fn energy(&self) -> f64 {
-        self.energy
+    fn energy(o: &LinkOut) -> f64 {
+        o.energy
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
-    }
-
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.out[i];
+    fn output(&self, o: &LinkOut, out: &mut [f64]) {
         out.copy_from_slice(&[
             o.length,
             o.elongation,
@@ -156,14 +145,19 @@ impl ElementFamily for ViscoelasticLinkFamily {
         ]);
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        let link = &self.links[i];
+    fn tangent_into(
+        &self,
+        shared: &(),
+        k: &Kinematics,
+        committed: &ThreeParameterState,
+        t: &mut Tangent,
+    ) {
         let mut o = LinkOut::default();
-        evaluate_link(k, link, &self.committed[i], &mut o);
+        self.evaluate(shared, k, committed, &mut o);
         // The force depends on the elongation only (the junction update takes r2
         // linear over the step), so there is no damping term.
-        let stiffness = link.solid.stiffness(&self.committed[i], o.elongation, k.dt);
-        let dv = k.vel[link.points[1]] - k.vel[link.points[0]];
+        let stiffness = self.solid.stiffness(committed, o.elongation, k.dt);
+        let dv = k.vel[self.points[1]] - k.vel[self.points[0]];
         axial_tangent(o.force, stiffness, 0.0, o.length, &o.u, &dv).write_into(t);
     }
 }

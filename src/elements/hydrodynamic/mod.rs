@@ -16,14 +16,16 @@
 //! with dp/dV = -p_e'(c) / V0 and dp/dV' = -C / V0 (both zero while a compression-only
 //! fluid is clipped at p = 0).
 
-use super::bulk_law::{BulkLaw, Pressure};
-use super::cylinder_volume::{Cylinder, Matrix12, Vector12};
-use super::family::{
-    Channel, ElementFamily, Kinematics, Quantity, Tangent, channel, for_each_element,
-    stiffening_ratio,
-};
-use super::hexahedron_volume;
+pub mod bulk_law;
+pub mod cylinder_volume;
+pub mod hexahedron_volume;
+
+use super::family::{Channel, Kinematics, Quantity, Tangent, channel};
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use crate::model::{FluidShape, Mat3, Model, NodeRef, Vec3};
+use bulk_law::{BulkLaw, Pressure};
+use cylinder_volume::{Cylinder, Matrix12, Vector12};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 enum Shape {
@@ -35,8 +37,9 @@ enum Shape {
     },
 }
 
+/// One fluid volume as the loop reads it.
 #[derive(Debug, Clone, Copy, PartialEq)]
-struct Element {
+pub struct FluidElement {
     id: u32,
     /// The first `n` are used (8 for a hexahedron, 2 for a cylinder).
     points: [usize; 8],
@@ -47,7 +50,7 @@ struct Element {
 
 /// One element's results of the last evaluation.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
-struct Out {
+pub struct FluidOut {
     force: [Vec3; 8],
     /// Couples on the plates of a cylinder (zero for a hexahedron).
     couple: [Vec3; 2],
@@ -56,7 +59,7 @@ struct Out {
     pressure: Pressure,
 }
 
-static CHANNELS: [Channel; 5] = [
+const CHANNELS: [Channel; 5] = [
     channel("volume", Quantity::Volume),
     channel("volume_strain", Quantity::Dimensionless),
     channel("rate", Quantity::VolumeRate),
@@ -87,17 +90,14 @@ pub fn initial_volume(model: &Model, shape: &FluidShape) -> f64 {
     }
 }
 
-pub struct HydrodynamicFamily {
-    elements: Vec<Element>,
-    outs: Vec<Out>,
-    /// Elastic slopes when the critical step was last estimated (`mark_stiffness`).
-    reference_slopes: Vec<f64>,
-}
+/// The hydrodynamic elements of a model.
+pub type HydrodynamicFamily = KernelFamily<FluidElement>;
 
 impl HydrodynamicFamily {
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
+        // The elastic slopes at t = 0, the reference of `stiffening`.
         let mut reference_slopes = Vec::new();
-        let elements: Vec<Element> = model
+        let elements = model
             .elements
             .hydrodynamics
             .iter()
@@ -120,8 +120,8 @@ impl HydrodynamicFamily {
                     reference_volume: h.reference_volume,
                 };
                 let v = initial_volume(model, &h.shape);
-                reference_slopes.push(law.pressure(&model.curves, v, 0.0).slope);
-                Element {
+                reference_slopes.push([law.pressure(&model.curves, v, 0.0).slope]);
+                FluidElement {
                     id: h.id,
                     points,
                     n: h.nodes().len(),
@@ -130,15 +130,11 @@ impl HydrodynamicFamily {
                 }
             })
             .collect();
-        HydrodynamicFamily {
-            outs: vec![Out::default(); elements.len()],
-            elements,
-            reference_slopes,
-        }
+        KernelFamily::of(elements, ()).with_reference(reference_slopes)
     }
 }
 
-impl Element {
+impl FluidElement {
     fn cylinder(&self, k: &Kinematics, normals: &[Vec3; 2], area: f64) -> (Cylinder, Vector12) {
         let [a, b] = [self.points[0], self.points[1]];
         let (ba, bb) = (k.point_body[a] as usize, k.point_body[b] as usize);
@@ -162,14 +158,14 @@ impl Element {
     }
 
     /// Loads, volume, rate and pressure at `k`; returns the dissipated power.
-    fn evaluate(&self, k: &Kinematics, o: &mut Out) -> f64 {
+    fn evaluate_into(&self, k: &Kinematics, o: &mut FluidOut) -> f64 {
         match self.shape {
             Shape::Hexahedron => {
                 let (x, v) = self.hexahedron_points(k);
                 let (volume, g) = hexahedron_volume::volume_and_gradient(&x);
                 let rate = g.iter().zip(&v).map(|(g, v)| g.dot(v)).sum();
                 let pressure = self.law.pressure(k.curves, volume, rate);
-                *o = Out {
+                *o = FluidOut {
                     force: g.map(|g| pressure.total * g),
                     couple: [Vec3::zeros(); 2],
                     volume,
@@ -186,7 +182,7 @@ impl Element {
                 let mut force = [Vec3::zeros(); 8];
                 force[0] = part(0);
                 force[1] = part(6);
-                *o = Out {
+                *o = FluidOut {
                     force,
                     couple: [part(3), part(9)],
                     volume,
@@ -199,66 +195,44 @@ impl Element {
     }
 }
 
-impl ElementFamily for HydrodynamicFamily {
-    fn name(&self) -> &'static str {
-        "hydrodynamic"
+impl Kernel for FluidElement {
+    const KIND: FamilyKind = FamilyKind::Hydrodynamic;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    type Shared = ();
+    type State = ();
+    type Out = FluidOut;
+    /// The elastic slope dp/dc: a fluid that had no stiffness (expanded, compression
+    /// only) and has some now calls for a new estimate.
+    type Measures = [f64; 1];
+
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn prefix(&self) -> &'static str {
-        "HY"
+    fn points(&self) -> &[usize] {
+        &self.points[..self.n]
     }
 
-    fn len(&self) -> usize {
-        self.elements.len()
+    fn evaluate(&self, _: &(), k: &Kinematics, _: &(), o: &mut FluidOut) -> f64 {
+        self.evaluate_into(k, o)
     }
 
-    fn id(&self, i: usize) -> u32 {
-        self.elements[i].id
-    }
-
-    fn points(&self, i: usize) -> &[usize] {
-        let e = &self.elements[i];
-        &e.points[..e.n]
-    }
-
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        for_each_element(k.parallel, &self.elements, &mut self.outs, |_, e, o| {
-            e.evaluate(k, o)
-        })
-    }
-
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        let o = &self.outs[i];
+    fn point_loads(o: &FluidOut, p: usize) -> (Vec3, Vec3) {
         (o.force[p], if p < 2 { o.couple[p] } else { Vec3::zeros() })
     }
 
-    fn energy(&self) -> f64 {
-        self.outs.iter().map(|o| o.pressure.energy).sum()
+    fn trial(_: &FluidOut) {}
+
+    fn energy(o: &FluidOut) -> f64 {
+        o.pressure.energy
     }
 
-    fn stiffening(&self) -> f64 {
-        let mut ratio: f64 = 1.0;
-        for (o, &then) in self.outs.iter().zip(&self.reference_slopes) {
-            // A fluid that had no stiffness (expanded, compression only) and has some
-            // now calls for a new estimate.
-            ratio = ratio.max(stiffening_ratio(o.pressure.slope, then));
-        }
-        ratio
+    fn measures(&self, o: &FluidOut) -> [f64; 1] {
+        [o.pressure.slope]
     }
 
-    fn mark_stiffness(&mut self) {
-        for (o, reference) in self.outs.iter().zip(&mut self.reference_slopes) {
-            *reference = o.pressure.slope;
-        }
-    }
-
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
-    }
-
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.outs[i];
-        let v0 = self.elements[i].law.reference_volume;
+    fn output(&self, o: &FluidOut, out: &mut [f64]) {
+        let v0 = self.law.reference_volume;
         out.copy_from_slice(&[
             o.volume,
             // (V - V0) / V0 (not -c, which would print -0 at rest).
@@ -269,10 +243,10 @@ impl ElementFamily for HydrodynamicFamily {
         ]);
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        let e = &self.elements[i];
-        let mut o = Out::default();
-        e.evaluate(k, &mut o);
+    fn tangent_into(&self, _: &(), k: &Kinematics, _: &(), t: &mut Tangent) {
+        let e = self;
+        let mut o = FluidOut::default();
+        e.evaluate_into(k, &mut o);
         let p = &o.pressure;
         t.stiffness.fill(0.0);
         t.damping.fill(0.0);

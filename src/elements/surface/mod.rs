@@ -16,15 +16,19 @@
 //! re-estimates the critical step within `solver::run::STIFFENING_EVERY` steps
 //! (docs/theory.md, section 17).
 
+pub mod contact_law;
+pub mod patch;
+
 use super::beam::dual::{Dual, Real};
-use super::contact_law::{ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy};
 use super::family::{
-    Channel, ElementFamily, EndTangent, Kinematics, Matrix12, Quantity, Tangent, axial_tangent,
-    channel, element_list, for_each_element,
+    Channel, EndTangent, Kinematics, Matrix12, Quantity, Tangent, axial_tangent, channel,
 };
-use super::surface_patch::Patch;
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
 use crate::model::{Curve, Model, NodeRef, PenetrationLaw, Vec3};
+use contact_law::{ContactForce, ContactLaw, PairMotion, Regime, contact_force, law_energy};
 use nalgebra::{SVector, Vector3};
+use patch::Patch;
 
 /// Steps over which the critical-step estimate resolves a contact's half period
 /// pi / omega (omega = sqrt(k / m) of the contact spring): with DT blank the run takes
@@ -32,8 +36,9 @@ use nalgebra::{SVector, Vector3};
 /// crossed in about 1.5 steps, and a dropped ball bounce four times too high.)
 pub const CONTACT_STEPS: f64 = 10.0;
 
+/// One contact pair as the loop reads it.
 #[derive(Debug, Clone, Copy)]
-struct Pair {
+pub struct Pair {
     id: u32,
     /// [contact node, patch anchor].
     points: [usize; 2],
@@ -43,13 +48,13 @@ struct Pair {
 
 /// Energy a pair has dissipated and its power, at the last committed state.
 #[derive(Debug, Clone, Copy, Default)]
-struct Dissipation {
+pub struct Dissipation {
     energy: f64,
     power: f64,
 }
 
 #[derive(Debug, Clone, Copy)]
-struct PairOut {
+pub struct PairOut {
     contact: ContactForce<f64>,
     /// Couple on the anchor.
     couple: Vec3,
@@ -91,16 +96,8 @@ const CHANNELS: [Channel; 8] = [
     channel("dissipated", Quantity::Energy),
 ];
 
-pub struct SurfaceFamily {
-    patches: Vec<Patch>,
-    pairs: Vec<Pair>,
-    committed: Vec<Dissipation>,
-    out: Vec<PairOut>,
-    /// Each pair's normal stiffness and friction damping when `mark_stiffness` was last
-    /// called (for `stiffening`).
-    reference: Vec<[f64; 2]>,
-    energy: f64,
-}
+/// The contact pairs of a model; the family's shared data are the patches.
+pub type SurfaceFamily = KernelFamily<Pair>;
 
 impl SurfaceFamily {
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
@@ -113,7 +110,7 @@ impl SurfaceFamily {
                 Patch::new(s.shape, &v, s.reversed)
             })
             .collect();
-        let pairs: Vec<Pair> = e
+        let pairs = e
             .contacts
             .iter()
             .map(|c| {
@@ -131,15 +128,9 @@ impl SurfaceFamily {
                 }
             })
             .collect();
-        let n = pairs.len();
-        SurfaceFamily {
-            reference: vec![[0.0; 2]; n],
-            patches,
-            pairs,
-            committed: vec![Dissipation::default(); n],
-            out: vec![PairOut::default(); n],
-            energy: 0.0,
-        }
+        // No dissipation yet; reference stiffnesses zero, so a pair that carries force
+        // at the first look calls for a new estimate.
+        KernelFamily::of(pairs, patches)
     }
 }
 
@@ -266,20 +257,34 @@ fn measures(pair: &Pair, out: &PairOut) -> [f64; 2] {
     }
 }
 
-impl ElementFamily for SurfaceFamily {
-    element_list!("surface", "SF", pairs);
+impl Kernel for Pair {
+    const KIND: FamilyKind = FamilyKind::Surface;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    type Shared = Vec<Patch>;
+    type State = Dissipation;
+    type Out = PairOut;
+    /// Normal stiffness and friction damping (zero while the pair carries no force).
+    type Measures = [f64; 2];
 
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        let (patches, committed) = (&self.patches, &self.committed);
-        let power = for_each_element(k.parallel, &self.pairs, &mut self.out, |i, p, out| {
-            evaluate_pair(k, p, &patches[p.patch], &committed[i], out)
-        });
-        self.energy = self.out.iter().map(|o| o.energy).sum();
-        power
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        let o = &self.out[i];
+    fn points(&self) -> &[usize] {
+        &self.points
+    }
+
+    fn evaluate(
+        &self,
+        patches: &Vec<Patch>,
+        k: &Kinematics,
+        committed: &Dissipation,
+        out: &mut PairOut,
+    ) -> f64 {
+        evaluate_pair(k, self, &patches[self.patch], committed, out)
+    }
+
+    fn point_loads(o: &PairOut, p: usize) -> (Vec3, Vec3) {
         if p == 0 {
             (o.contact.force, Vec3::zeros())
         } else {
@@ -287,46 +292,32 @@ impl ElementFamily for SurfaceFamily {
         }
     }
 
-    fn commit(&mut self) {
-        for (c, o) in self.committed.iter_mut().zip(&self.out) {
-            *c = o.trial;
-        }
+    fn trial(o: &PairOut) -> Dissipation {
+        o.trial
     }
 
-    fn energy(&self) -> f64 {
-        self.energy
+    fn energy(o: &PairOut) -> f64 {
+        o.energy
     }
 
-    fn stiffening(&self) -> f64 {
-        let mut worst: f64 = 1.0;
-        for ((p, o), r) in self.pairs.iter().zip(&self.out).zip(&self.reference) {
-            let now = measures(p, o);
-            for (x, x0) in now.iter().zip(r) {
-                if *x > 0.0 {
-                    worst = worst.max(if *x0 > 0.0 { x / x0 } else { f64::INFINITY });
-                }
+    fn measures(&self, o: &PairOut) -> [f64; 2] {
+        measures(self, o)
+    }
+
+    /// Any positive stiffness over a reference that is not positive is infinite growth.
+    fn growth(now: f64, then: f64) -> f64 {
+        if now > 0.0 {
+            if then > 0.0 {
+                now / then
+            } else {
+                f64::INFINITY
             }
-        }
-        worst
-    }
-
-    fn mark_stiffness(&mut self) {
-        for ((p, o), r) in self
-            .pairs
-            .iter()
-            .zip(&self.out)
-            .zip(self.reference.iter_mut())
-        {
-            *r = measures(p, o);
+        } else {
+            1.0
         }
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
-    }
-
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.out[i];
+    fn output(&self, o: &PairOut, out: &mut [f64]) {
         let c = &o.contact;
         let penetration = if c.regime == Regime::Open {
             0.0
@@ -345,16 +336,21 @@ impl ElementFamily for SurfaceFamily {
         ]);
     }
 
-    fn step_tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
+    fn step_tangent_into(
+        &self,
+        patches: &Vec<Patch>,
+        k: &Kinematics,
+        _: &Dissipation,
+        t: &mut Tangent,
+    ) {
         // Open or closed, the pair's normal spring k n n^T and damper c n n^T between
         // the node and the patch (taken at its anchor), made CONTACT_STEPS^2 (2/pi)^2
         // stiffer: a step of 2 / omega of that is the contact's half period pi / omega
         // over CONTACT_STEPS, so a contact is resolved however quickly it closes.
-        let pair = &self.pairs[i];
-        let patch = &self.patches[pair.patch];
-        let [_, anchor] = pair.points;
+        let patch = &patches[self.patch];
+        let [_, anchor] = self.points;
         let n = patch.current_normal(&k.turn[k.point_body[anchor] as usize]);
-        let stiffness = match pair.law.law {
+        let stiffness = match self.law.law {
             PenetrationLaw::Linear { stiffness } => stiffness,
             PenetrationLaw::Tabulated { curve, scale } => {
                 scale.abs() * k.curves[curve].max_abs_slope()
@@ -364,7 +360,7 @@ impl ElementFamily for SurfaceFamily {
         let tangent = axial_tangent(
             0.0,
             r * r * stiffness,
-            r * pair.law.damping,
+            r * self.law.damping,
             1.0,
             &n,
             &Vec3::zeros(),
@@ -372,17 +368,16 @@ impl ElementFamily for SurfaceFamily {
         tangent.write_into(t);
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
-        let pair = &self.pairs[i];
-        let patch = &self.patches[pair.patch];
-        let (m, covered) = motion(k, pair, patch);
-        let c = contact_force(&pair.law, k.curves, &m, covered);
+    fn tangent_into(&self, patches: &Vec<Patch>, k: &Kinematics, _: &Dissipation, t: &mut Tangent) {
+        let patch = &patches[self.patch];
+        let (m, covered) = motion(k, self, patch);
+        let c = contact_force(&self.law, k.curves, &m, covered);
         match c.regime {
             Regime::Stick | Regime::Slip => {
-                let [node, anchor] = pair.points;
+                let [node, anchor] = self.points;
                 let b = k.point_body[anchor] as usize;
                 let v = [&k.vel[node], &k.vel[anchor], &k.omega[b]];
-                exact_tangent(&pair.law, k.curves, &m, &k.pos[node], &k.pos[anchor], v)
+                exact_tangent(&self.law, k.curves, &m, &k.pos[node], &k.pos[anchor], v)
                     .write_into(t);
             }
             Regime::Open | Regime::Clipped => {

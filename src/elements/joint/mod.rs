@@ -14,15 +14,17 @@
 //! axes and in the joint axes of the first body; the violations are the blocked offset
 //! and the misalignment angle.
 
-use super::family::{
-    Channel, ElementFamily, End, EndTangent, Kinematics, Matrix12, Quantity, Tangent, channel,
-    element_list, for_each_element,
-};
-use super::joint_terms::{TangentPair, TermOut, alignment, dot, perpendicular, point};
-use crate::model::{JointKind, Mat3, Model, NodeRef, Vec3};
+pub mod terms;
 
+use super::family::{Channel, End, EndTangent, Kinematics, Matrix12, Quantity, Tangent, channel};
+use super::kernel::{Kernel, KernelFamily};
+use super::registry::FamilyKind;
+use crate::model::{JointKind, Mat3, Model, NodeRef, Vec3};
+use terms::{TangentPair, TermOut, alignment, dot, perpendicular, point};
+
+/// One joint as the loop reads it.
 #[derive(Debug, Clone, Copy)]
-struct Element {
+pub struct JointElement {
     id: u32,
     points: [usize; 2],
     kind: JointKind,
@@ -34,7 +36,7 @@ struct Element {
 
 /// The last evaluation of one joint.
 #[derive(Debug, Clone, Copy, Default)]
-struct JointOut {
+pub struct JointOut {
     loads: [Vec3; 4],
     /// The blocked offset (global axes), the misalignment angle and the offset along
     /// the axis (cylindrical joint).
@@ -68,19 +70,16 @@ const CHANNELS: [Channel; 19] = [
     channel("energy", Quantity::Energy),
 ];
 
-pub struct JointFamily {
-    elements: Vec<Element>,
-    out: Vec<JointOut>,
-    energy: f64,
-}
+/// The joints of a model.
+pub type JointFamily = KernelFamily<JointElement>;
 
 impl JointFamily {
     pub fn new(model: &Model, point_of: &dyn Fn(NodeRef) -> usize) -> Self {
-        let elements: Vec<Element> = model
+        let elements = model
             .elements
             .joints
             .iter()
-            .map(|j| Element {
+            .map(|j| JointElement {
                 id: j.id,
                 points: [point_of(j.nodes[0]), point_of(j.nodes[1])],
                 kind: j.kind,
@@ -89,12 +88,7 @@ impl JointFamily {
                 rotation: (j.rotational_stiffness, j.rotational_damping),
             })
             .collect();
-        let n = elements.len();
-        JointFamily {
-            elements,
-            out: vec![JointOut::default(); n],
-            energy: 0.0,
-        }
+        KernelFamily::of(elements, ())
     }
 }
 
@@ -106,7 +100,7 @@ fn angle_of_difference(g: &Vec3) -> f64 {
 /// One joint's evaluation (and its tangent, with `tangent`); returns its dissipated power.
 fn evaluate_joint(
     k: &Kinematics,
-    j: &Element,
+    j: &JointElement,
     out: &mut JointOut,
     mut tangent: Option<&mut TangentPair>,
 ) -> f64 {
@@ -167,32 +161,37 @@ fn evaluate_joint(
     power
 }
 
-impl ElementFamily for JointFamily {
-    element_list!("joint", "JT", elements);
+impl Kernel for JointElement {
+    const KIND: FamilyKind = FamilyKind::Joint;
+    const CHANNELS: &'static [Channel] = &CHANNELS;
+    type Shared = ();
+    type State = ();
+    type Out = JointOut;
+    type Measures = [f64; 0];
 
-    fn evaluate(&mut self, k: &Kinematics) -> f64 {
-        let power = for_each_element(k.parallel, &self.elements, &mut self.out, |_, j, out| {
-            evaluate_joint(k, j, out, None)
-        });
-        self.energy = self.out.iter().map(|o| o.energy).sum();
-        power
+    fn id(&self) -> u32 {
+        self.id
     }
 
-    fn point_loads(&self, i: usize, p: usize) -> (Vec3, Vec3) {
-        let l = &self.out[i].loads;
-        (l[2 * p], l[2 * p + 1])
+    fn points(&self) -> &[usize] {
+        &self.points
     }
 
-    fn energy(&self) -> f64 {
-        self.energy
+    fn evaluate(&self, _: &(), k: &Kinematics, _: &(), out: &mut JointOut) -> f64 {
+        evaluate_joint(k, self, out, None)
     }
 
-    fn channels(&self) -> &'static [Channel] {
-        &CHANNELS
+    fn point_loads(o: &JointOut, p: usize) -> (Vec3, Vec3) {
+        (o.loads[2 * p], o.loads[2 * p + 1])
     }
 
-    fn output(&self, i: usize, out: &mut [f64]) {
-        let o = &self.out[i];
+    fn trial(_: &JointOut) {}
+
+    fn energy(o: &JointOut) -> f64 {
+        o.energy
+    }
+
+    fn output(&self, o: &JointOut, out: &mut [f64]) {
         let (f, m) = (o.loads[2], o.loads[3]);
         let (lf, lm) = (o.axes.transpose() * f, o.axes.transpose() * m);
         out.copy_from_slice(&[
@@ -218,10 +217,10 @@ impl ElementFamily for JointFamily {
         ]);
     }
 
-    fn tangent_into(&self, i: usize, k: &Kinematics, t: &mut Tangent) {
+    fn tangent_into(&self, _: &(), k: &Kinematics, _: &(), t: &mut Tangent) {
         let mut pair = (Matrix12::zeros(), Matrix12::zeros());
         let mut o = JointOut::default();
-        evaluate_joint(k, &self.elements[i], &mut o, Some(&mut pair));
+        evaluate_joint(k, self, &mut o, Some(&mut pair));
         EndTangent {
             stiffness: pair.0,
             damping: pair.1,

@@ -13,7 +13,7 @@
 //! Written once for a generic `Real`: on f64 for the forces, on duals for the exact
 //! tangent.
 
-use super::beam::dual::Real;
+use crate::elements::beam::dual::Real;
 use crate::model::{Curve, PenetrationLaw};
 use nalgebra::Vector3;
 

@@ -16,7 +16,7 @@
 //! rigid motion of the pair; tests/joints.rs checks the tangents against finite
 //! differences.
 
-use super::family::{End, Matrix12};
+use crate::elements::family::{End, Matrix12};
 use crate::model::{Mat3, Vec3};
 use nalgebra::SMatrix;
 

@@ -33,7 +33,7 @@ pub struct ThreeParameterState {
     pub total: f64,
 }
 
-use super::relaxation::{gain, relax};
+use crate::elements::relaxation::{gain, relax};
 
 impl ThreeParameterSolid {
     /// Force at total elongation r2 for the junction state `s` (tension positive).
