@@ -87,10 +87,15 @@ impl CoupledSpringElement {
     }
 }
 
-/// a q, written out (nalgebra's generic product is not unrolled).
+/// a q, written out (nalgebra's generic product is not unrolled, and its `from_fn` is
+/// not always inlined).
 #[inline(always)]
 fn times(a: &Matrix6<f64>, q: &Vector6<f64>) -> Vector6<f64> {
-    Vector6::from_fn(|r, _| (0..6).fold(0.0, |sum, c| sum + a[(r, c)] * q[c]))
+    let mut out = [0.0; 6];
+    for (r, x) in out.iter_mut().enumerate() {
+        *x = (0..6).fold(0.0, |sum, c| sum + a[(r, c)] * q[c]);
+    }
+    Vector6::from(out)
 }
 
 #[inline(always)]
@@ -114,6 +119,7 @@ impl Kernel for CoupledSpringElement {
         &self.points
     }
 
+    #[inline]
     fn evaluate(&self, _: &(), k: &Kinematics, _: &(), o: &mut CoupledSpringOut) -> f64 {
         let rm = self.motion(k);
         let elastic = times(&self.stiffness, &rm.q);
