@@ -24,15 +24,7 @@ impl ModelBuilder {
                 units: Units::default(),
                 solution: Solution {
                     dt,
-                    dt_fraction: 0.9,
-                    end_time,
-                    print_interval: end_time / 20.0,
-                    output_interval: end_time / 1000.0,
-                    plot_interval: end_time / 50.0,
-                    gravity: Vec3::zeros(),
-                    g_unit: 9.80665,
-                    parallel_threshold: 4096,
-                    analysis: Default::default(),
+                    ..Solution::new(end_time)
                 },
                 bodies: vec![],
                 secondary_nodes: vec![],

@@ -95,6 +95,37 @@ pub struct Solution {
     pub analysis: Analysis,
 }
 
+impl Solution {
+    /// Default `dt_fraction`: 0.9 of the critical step estimate.
+    pub const DT_FRACTION: f64 = 0.9;
+    /// Default `g_unit`: standard gravity in SI units (m/s^2).
+    pub const G_UNIT: f64 = crate::yardsticks::units::STANDARD_GRAVITY;
+    /// Default `parallel_threshold`.
+    pub const PARALLEL_THRESHOLD: usize = 4096;
+    /// Default number of listing tables, CSV rows and plot frames over the run: the
+    /// intervals are the end time divided by these.
+    pub const PRINTS: f64 = 20.0;
+    pub const OUTPUTS: f64 = 1000.0;
+    pub const PLOTS: f64 = 50.0;
+
+    /// The solution of a run to `end_time` with every default stated on the fields:
+    /// the one place the deck reader, its checker and the builder take defaults from.
+    pub fn new(end_time: f64) -> Self {
+        Solution {
+            dt: None,
+            dt_fraction: Self::DT_FRACTION,
+            end_time,
+            print_interval: end_time / Self::PRINTS,
+            output_interval: end_time / Self::OUTPUTS,
+            plot_interval: end_time / Self::PLOTS,
+            gravity: Vec3::zeros(),
+            g_unit: Self::G_UNIT,
+            parallel_threshold: Self::PARALLEL_THRESHOLD,
+            analysis: Analysis::default(),
+        }
+    }
+}
+
 /// The solution mode (*CONTROL card 3, MODE).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Analysis {

@@ -312,7 +312,7 @@ pub fn for_each_element<E: Sync, O: Send>(
                 .zip(parts[..tasks].par_iter_mut())
                 .enumerate()
                 .for_each(|(c, ((es, os), part))| {
-                    let _ftz = crate::solver::ftz::FlushToZero::new();
+                    let _ftz = crate::numeric::ftz::FlushToZero::new();
                     let base = g * 64 * TASK + c * TASK;
                     *part = 0.0;
                     for (k, (e, o)) in es.iter().zip(os.iter_mut()).enumerate() {

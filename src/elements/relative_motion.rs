@@ -36,7 +36,7 @@
 use super::beam::atan_ratio;
 use super::family::{End, EndLoads, EndTangent, Kinematics, Matrix12};
 use crate::model::{Mat3, Vec3};
-use crate::solver::kernels::{cross, mul, mul_transpose};
+use crate::numeric::kernels::{cross, mul, mul_transpose};
 use nalgebra::{Matrix6, Rotation3, UnitQuaternion, Vector6};
 
 /// The element's placement at t = 0.

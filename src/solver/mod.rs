@@ -24,6 +24,4 @@ pub mod timestep;
 
 pub use assembly::{Assembly, Configuration};
 pub use central_difference::CentralDifference;
-// Where the kernels lived before `crate::numeric`.
-pub use crate::numeric::{ftz, kernels};
 pub use run::{RunError, RunReport, run, summary};

@@ -129,7 +129,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         &refs,
         &criteria::Context {
             units: raw.units.as_ref().unwrap_or(&default_units),
-            g_unit: raw.control.as_ref().map_or(9.80665, |c| c.g_unit),
+            g_unit: raw.control.as_ref().map_or(Solution::G_UNIT, |c| c.g_unit),
             output_interval: raw
                 .control
                 .as_ref()
@@ -391,17 +391,20 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         source: source.to_string(),
         title: raw.title.unwrap_or_default(),
         units: raw.units.unwrap_or_default(),
-        solution: Solution {
-            dt: ctl.dt,
-            dt_fraction: ctl.dt_fraction,
-            end_time: end,
-            print_interval: ctl.print.unwrap_or(end / 20.0),
-            output_interval: ctl.output.unwrap_or(end / 1000.0),
-            plot_interval: ctl.plot.unwrap_or(end / 50.0),
-            gravity: ctl.gravity,
-            g_unit: ctl.g_unit,
-            parallel_threshold: ctl.parallel_threshold,
-            analysis: ctl.analysis,
+        solution: {
+            let defaults = Solution::new(end);
+            Solution {
+                dt: ctl.dt,
+                dt_fraction: ctl.dt_fraction,
+                print_interval: ctl.print.unwrap_or(defaults.print_interval),
+                output_interval: ctl.output.unwrap_or(defaults.output_interval),
+                plot_interval: ctl.plot.unwrap_or(defaults.plot_interval),
+                gravity: ctl.gravity,
+                g_unit: ctl.g_unit,
+                parallel_threshold: ctl.parallel_threshold,
+                analysis: ctl.analysis,
+                ..defaults
+            }
         },
         bodies,
         secondary_nodes,

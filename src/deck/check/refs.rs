@@ -96,7 +96,10 @@ impl Refs {
             primary_ids: raw.primaries.iter().map(|p| p.id).collect(),
             curves,
             used: vec![false; raw.curves.len()],
-            g_unit: raw.control.as_ref().map(|c| c.g_unit).unwrap_or(9.80665),
+            g_unit: raw
+                .control
+                .as_ref()
+                .map_or(crate::model::Solution::G_UNIT, |c| c.g_unit),
         }
     }
 

@@ -7,7 +7,7 @@ use super::fields::*;
 use super::layouts::*;
 use super::solution_mode::solution_mode;
 use super::*;
-use crate::model::{Analysis, Units, Vec3};
+use crate::model::{Analysis, Solution, Units, Vec3};
 
 pub(super) fn title(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     const G: &str = "*TITLE";
@@ -58,13 +58,13 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     let mut c = Control {
         end_time: None,
         dt: None,
-        dt_fraction: 0.9,
+        dt_fraction: Solution::DT_FRACTION,
         print: None,
         output: None,
         plot: None,
         gravity: Vec3::zeros(),
-        g_unit: 9.80665,
-        parallel_threshold: 4096,
+        g_unit: Solution::G_UNIT,
+        parallel_threshold: Solution::PARALLEL_THRESHOLD,
         analysis: Analysis::default(),
     };
     let Some(card) = s.cards.first() else {
@@ -135,7 +135,7 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         for (k, fk) in f.iter().take(3).enumerate() {
             c.gravity[k] = opt_real(fk, 0.0, sink).unwrap_or(0.0);
         }
-        let gu = opt_real(&f[3], 9.80665, sink);
+        let gu = opt_real(&f[3], Solution::G_UNIT, sink);
         if let Some(g) = positive(
             &f[3],
             gu,

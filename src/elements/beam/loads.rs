@@ -26,7 +26,7 @@
 use super::deformation::{ELONGATION, ROTATION_Y1, ROTATION_Y2, ROTATION_Z1, ROTATION_Z2, TWIST};
 use crate::elements::family::EndLoads;
 use crate::model::{Mat3, Vec3};
-use crate::solver::kernels::{cross, mul, mul_transpose};
+use crate::numeric::kernels::{cross, mul, mul_transpose};
 
 #[inline(always)]
 fn dot(a: &Vec3, b: &Vec3) -> f64 {
