@@ -76,6 +76,11 @@ pub struct Solution {
     pub dt: Option<f64>,
     /// Fraction of the critical step used when `dt` is blank. Default 0.9.
     pub dt_fraction: f64,
+    /// Accuracy tolerance of the step when `dt` is blank (`StepPolicy`,
+    /// docs/theory.md section 25): the relative period error of the central-difference
+    /// step allowed in the model's response. 0 leaves the stability limit alone.
+    /// Default 1e-4.
+    pub dt_tolerance: f64,
     /// End time of the run (required, > 0).
     pub end_time: f64,
     /// Interval of the listing's time-history tables. Default: end_time / 20.
@@ -98,6 +103,8 @@ pub struct Solution {
 impl Solution {
     /// Default `dt_fraction`: 0.9 of the critical step estimate.
     pub const DT_FRACTION: f64 = 0.9;
+    /// Default `dt_tolerance`.
+    pub const DT_TOLERANCE: f64 = 5e-6;
     /// Default `g_unit`: standard gravity in SI units (m/s^2).
     pub const G_UNIT: f64 = crate::yardsticks::units::STANDARD_GRAVITY;
     /// Default `parallel_threshold`.
@@ -114,6 +121,7 @@ impl Solution {
         Solution {
             dt: None,
             dt_fraction: Self::DT_FRACTION,
+            dt_tolerance: Self::DT_TOLERANCE,
             end_time,
             print_interval: end_time / Self::PRINTS,
             output_interval: end_time / Self::OUTPUTS,

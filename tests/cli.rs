@@ -180,9 +180,10 @@ fn every_command_has_help() {
 }
 
 #[test]
-fn with_dt_blank_the_listing_reports_how_the_step_followed_the_estimate() {
+fn with_dt_blank_the_listing_reports_what_set_the_step() {
     // The peer chain with DT blank: its critical step falls as the head turns (see
-    // tests/time_step_limit.rs), so the run lowers its step once.
+    // tests/time_step_limit.rs), so the stability step is lowered; the accuracy bound
+    // of DTTOL sets most steps (tests/accurate_by_default.rs).
     let (o, out) = run_edited(
         "chain_n8.hsm",
         "      0.25      1E-5 ",
@@ -192,9 +193,19 @@ fn with_dt_blank_the_listing_reports_how_the_step_followed_the_estimate() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let listing = std::fs::read_to_string(out.join("chain_auto.lst")).unwrap();
     assert!(
-        listing.contains("the time step followed the critical estimate 1 time: between"),
+        listing.contains("the stability step followed the critical estimate"),
         "{listing}"
     );
+    let notes = listing
+        .split("what set the time step")
+        .nth(1)
+        .unwrap_or_else(|| panic!("{listing}"));
+    let accuracy = notes
+        .lines()
+        .find(|l| l.contains("by accuracy (DTTOL = 5.0e-6)"))
+        .unwrap_or_else(|| panic!("{notes}"));
+    let steps: u64 = accuracy.split_whitespace().next().unwrap().parse().unwrap();
+    assert!(steps > 1000, "{accuracy}");
     let last = std::fs::read_to_string(out.join("bodies.csv")).unwrap();
     let t: f64 = last
         .lines()

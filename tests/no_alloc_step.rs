@@ -68,7 +68,6 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
             _: &hsm::state::State,
             _: &hsm::state::Termination,
         ) -> std::io::Result<()> {
-            self.at_finish = ALLOCATIONS.load(Ordering::SeqCst);
             Ok(())
         }
     }
@@ -78,7 +77,12 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
         at_finish: 0,
         records: 0,
     };
-    hsm::solver::run(&model, &mut probe, &mut |_, _| {}).unwrap();
+    // The loop ends at the last progress report; the end-of-run report after it (the
+    // step notes, formatted once) may allocate.
+    let end_of_loop = std::cell::Cell::new(0);
+    let mut progress = |_, _| end_of_loop.set(ALLOCATIONS.load(Ordering::SeqCst));
+    hsm::solver::run(&model, &mut probe, &mut progress).unwrap();
+    probe.at_finish = end_of_loop.get();
     assert!(probe.records > 500);
     let n = probe.at_finish - probe.at_first_record.unwrap();
     assert_eq!(n, 0, "the run loop allocated {n} times");
@@ -90,7 +94,8 @@ fn time_loop_allocates_nothing_serial_or_parallel() {
         at_finish: 0,
         records: 0,
     };
-    hsm::solver::run(&model, &mut probe, &mut |_, _| {}).unwrap();
+    hsm::solver::run(&model, &mut probe, &mut progress).unwrap();
+    probe.at_finish = end_of_loop.get();
     // dt (about 4e-4) exceeds the output interval: a record every step.
     assert!(probe.records > 200, "{} records", probe.records);
     let n = probe.at_finish - probe.at_first_record.unwrap();

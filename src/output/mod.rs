@@ -51,6 +51,13 @@ pub trait ResultSink {
         let _ = text;
         Ok(())
     }
+
+    /// What set the time steps (a line per bound) and warnings about the results,
+    /// once before `finish`. Writers that do not report them ignore them.
+    fn notes(&mut self, step_notes: &[String], warnings: &[String]) -> io::Result<()> {
+        let _ = (step_notes, warnings);
+        Ok(())
+    }
 }
 
 /// All results of one run in one folder: `<deck_stem>.lst`, `<deck_stem>.hsp`,
@@ -134,6 +141,10 @@ impl ResultSink for OutputFolder {
 
     fn time_step(&mut self, t: f64, dt: f64) -> io::Result<()> {
         self.listing.time_step(t, dt)
+    }
+
+    fn notes(&mut self, step_notes: &[String], warnings: &[String]) -> io::Result<()> {
+        self.listing.notes(step_notes, warnings)
     }
 
     fn solution_report(&mut self, text: &str) -> io::Result<()> {

@@ -30,6 +30,9 @@ pub struct CentralDifference<'m> {
     pub step: u64,
     t_base: f64,
     step_base: u64,
+    /// The time the next step ends at exactly (an output instant or a pulse's
+    /// breakpoint), when it lands on one (`land_next_step_at`).
+    landing: Option<f64>,
     pub x: Vec<Vec3>,
     pub v: Vec<Vec3>,
     pub a: Vec<Vec3>,
@@ -103,6 +106,7 @@ impl<'m> CentralDifference<'m> {
             step: 0,
             t_base: 0.0,
             step_base: 0,
+            landing: None,
             x: asm.bodies.x0.clone(),
             v: model.bodies.iter().map(|b| b.velocity).collect(),
             a: zeros.clone(),
@@ -230,6 +234,28 @@ impl<'m> CentralDifference<'m> {
         self.dt = dt;
     }
 
+    /// Makes the next step end at `t1` exactly (the step is `t1` minus the time, to
+    /// round-off; the caller has set it): outputs then fall on their grid, k DTOUT, and
+    /// the times that follow are counted from `t1`.
+    pub fn land_next_step_at(&mut self, t1: f64) {
+        self.landing = Some(t1);
+    }
+
+    /// World angular acceleration of body `b` at the last evaluation: of the moment
+    /// alone, M / I in principal axes, for a free-rotating body (the gyroscopic part
+    /// varies smoothly with the motion and is left out of this measure), the solved
+    /// one for a body with constrained rotations.
+    pub fn moment_acceleration(&self, b: usize) -> Vec3 {
+        if self.rot_free[b] {
+            mul(
+                &self.rot[b],
+                &self.asm.bodies.inv_inertia[b].component_mul(&self.m_body[b]),
+            )
+        } else {
+            self.alpha[b]
+        }
+    }
+
     fn constrained(&self, b: usize, d: usize) -> Constrained<'m> {
         Constrained {
             mode: self.modes[b][d],
@@ -271,7 +297,9 @@ impl<'m> CentralDifference<'m> {
         let _ftz = FlushToZero::new();
         let t = self.time();
         // The same formula as `time`, so every part of the program agrees on the time.
-        let t1 = self.t_base + (self.step + 1 - self.step_base) as f64 * self.dt;
+        let t1 = self
+            .landing
+            .unwrap_or(self.t_base + (self.step + 1 - self.step_base) as f64 * self.dt);
         let (dt, h) = (self.dt, 0.5 * self.dt);
         // The state as slices of one length, bound once: the loop then needs no
         // bounds checks (through `self`, each would reload its vector's length).
@@ -358,6 +386,9 @@ impl<'m> CentralDifference<'m> {
             omega_pred[b] = mul(&rot[b], &inv_inertia[b].component_mul(&l_pred));
         }
         self.step += 1;
+        if self.landing.take().is_some() {
+            (self.t_base, self.step_base) = (t1, self.step);
+        }
         self.evaluate(t1, false);
         self.asm.commit();
     }

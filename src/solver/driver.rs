@@ -50,6 +50,10 @@ pub struct RunReport {
     /// What the solution mode did, in a line for the user (its iterations and steps);
     /// empty for the explicit integration, whose step control says it.
     pub detail: String,
+    /// What set the steps, a line per bound (the explicit integration).
+    pub step_notes: Vec<String>,
+    /// Warnings about the results (an energy balance error beyond its limit).
+    pub warnings: Vec<String>,
 }
 
 /// Why an integrator stopped: the message, and which kind of failure it is.
@@ -109,6 +113,14 @@ pub trait Integrator {
     /// What the method did, for the report: its step control and a line of its
     /// iterations (empty for the explicit integration).
     fn report(&self) -> (StepControl, String);
+    /// What set the steps, a line per bound, for the listing and the summary.
+    fn step_notes(&self) -> Vec<String> {
+        Vec::new()
+    }
+    /// Warnings about the results at the end of the run.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
 }
 
 /// Runs `integrator` from its initial state to its last, writing into `sink`.
@@ -184,6 +196,8 @@ pub fn drive(
     if !detail.is_empty() && failure.is_none() {
         sink.solution_report(&detail)?;
     }
+    let (step_notes, warnings) = (integrator.step_notes(), integrator.warnings());
+    sink.notes(&step_notes, &warnings)?;
     sink.finish(&state, &termination)?;
     match (termination, failure) {
         (Termination::Normal, _) => Ok(RunReport {
@@ -191,6 +205,8 @@ pub fn drive(
             state,
             step_control,
             detail,
+            step_notes,
+            warnings,
         }),
         (Termination::Failed(m), Some(kind)) => Err(kind(m)),
         (Termination::Failed(m), None) => Err(RunError::Unstable(m)),

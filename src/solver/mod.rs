@@ -1,5 +1,6 @@
 //! Solvers: Model -> a stream of States.
 
+pub mod accuracy;
 pub mod assembly;
 pub mod body_dynamics;
 pub mod central_difference;

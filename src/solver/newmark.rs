@@ -182,20 +182,27 @@ impl Integrator for Implicit<'_> {
     }
 
     fn finished(&self) -> bool {
-        self.step == self.steps
+        self.t >= self.model.solution.end_time - 1e-9 * self.h
     }
 
     fn due_tolerance(&self) -> f64 {
         1e-9 * self.h
     }
 
-    /// One step of DT, or, when Newton's method finds no solution, halves of it (down
-    /// to 1/2^MAX_CUTS of DT): a large rotation increment may have no nearby solution.
-    fn advance(&mut self, _until: f64) -> Result<(), Failure> {
+    /// One step of DT (shortened to land on the next output instant `until`, in equal
+    /// steps: the outputs fall on k DTOUT), or, when Newton's method finds no solution,
+    /// halves of it (down to 1/2^MAX_CUTS of DT): a large rotation increment may have
+    /// no nearby solution.
+    fn advance(&mut self, until: f64) -> Result<(), Failure> {
         let step = self.step + 1;
-        let end = self.model.solution.end_time;
-        let t1 = (step as f64 * self.h).min(end);
-        let t0 = (step - 1) as f64 * self.h;
+        let t0 = self.t;
+        let target = until.min(self.model.solution.end_time);
+        let n = ((target - t0) / self.h - 1e-6).ceil().max(1.0);
+        let t1 = if n == 1.0 {
+            target
+        } else {
+            t0 + (target - t0) / n
+        };
         let ctx = Context {
             model: self.model,
             request: &self.request,
@@ -274,7 +281,7 @@ impl Integrator for Implicit<'_> {
     }
 
     fn progress(&self) -> (u64, u64) {
-        (self.step, self.steps)
+        (self.step, self.steps.max(self.step))
     }
 
     fn report(&self) -> (StepControl, String) {

@@ -80,10 +80,10 @@ pub fn run(
 /// What `run_in_folder` did.
 pub enum Outcome {
     /// A time integration or static solution (its report).
-    Integration(RunReport),
+    Integration(Box<RunReport>),
     /// A modal analysis: its result and the files it wrote.
     Modal {
-        result: super::modal::ModalResult,
+        result: Box<super::modal::ModalResult>,
         files: crate::output::modal::ModalFiles,
     },
 }
@@ -109,7 +109,10 @@ pub fn run_in_folder(
             &result,
             &request,
         )?;
-        return Ok(Outcome::Modal { result, files });
+        return Ok(Outcome::Modal {
+            result: Box::new(result),
+            files,
+        });
     }
     let mut folder = crate::output::OutputFolder::create(dir, stem).map_err(|e| {
         RunError::Io(std::io::Error::new(
@@ -117,5 +120,5 @@ pub fn run_in_folder(
             format!("cannot create the output folder {}: {e}", dir.display()),
         ))
     })?;
-    run(model, &mut folder, progress).map(Outcome::Integration)
+    run(model, &mut folder, progress).map(|r| Outcome::Integration(Box::new(r)))
 }

@@ -465,6 +465,7 @@ impl Integrator for RungeKutta<'_> {
                 changes: self.stats.accepted as u32,
                 smallest: self.stats.smallest,
                 largest: self.stats.largest,
+                bounds: Default::default(),
             },
             summary_line(&self.stats, &self.request),
         )

@@ -1,10 +1,13 @@
 //! How the explicit integration chooses and re-checks its time step, and when it looks
 //! for instability: every constant of that policy, in one place.
 //!
-//! With DT blank the step follows `dt_fraction` of the critical estimate, re-estimated
-//! every `recheck_every` steps on the deformed model (and at once when an element has
-//! stiffened by `stiffening_recheck` since the last estimate); a step from the deck is
-//! kept as given, and the run stops when it exceeds the estimate.
+//! With DT blank the step is the least of two bounds: stability, `dt_fraction` of the
+//! critical estimate, re-estimated every `recheck_every` steps on the deformed model
+//! (and at once when an element has stiffened by `stiffening_recheck` since the last
+//! estimate); and accuracy, the step at which the response's period error is the
+//! deck's DTTOL (`accuracy`). A step from the deck is kept as given, and the run stops
+//! when it exceeds the estimate. Either way each step is shortened, when needed, to
+//! land on the next output instant, breakpoint of a pulse or load curve, or the end.
 
 use super::central_difference::CentralDifference;
 use super::timestep::Linearisation;
@@ -42,6 +45,17 @@ pub struct StepPolicy {
     /// while an unstable one grows geometrically past any bound within a few checks.
     /// Default 100.
     pub energy_growth_limit: f64,
+    /// The accuracy step grows by at most this factor from one step to the next, so
+    /// that a response that changes after a quiet spell is caught within a few steps.
+    /// Default 1.25.
+    pub accuracy_growth: f64,
+    /// The first step's accuracy bound, as a fraction of the critical step: the
+    /// accuracy step of the model's highest frequency (2 / dt_critical) at the default
+    /// DTTOL is about 0.03 of it. Default 0.03.
+    pub accuracy_start: f64,
+    /// Energy balance error, as a fraction of the largest kinetic energy of the run,
+    /// beyond which the run warns. Default 0.01.
+    pub energy_warning: f64,
 }
 
 impl Default for StepPolicy {
@@ -55,17 +69,78 @@ impl Default for StepPolicy {
             raise_beyond: 1.25,
             check_every: 256,
             energy_growth_limit: 100.0,
+            accuracy_growth: 1.25,
+            accuracy_start: 0.03,
+            energy_warning: 0.01,
         }
     }
 }
 
-/// What the re-estimates of the critical step did to the time step.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct StepControl {
-    /// Times the step was changed (only when the deck leaves DT blank).
-    pub changes: u32,
+/// What set a step of the explicit integration.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StepBound {
+    /// The step from the deck.
+    Deck,
+    /// DTFRAC times the critical estimate.
+    Stability,
+    /// The accuracy bound of DTTOL.
+    Accuracy,
+    /// Shortened by more than half to land on an output instant, a curve's
+    /// breakpoint or the end time.
+    Landing,
+}
+
+impl StepBound {
+    pub const ALL: [StepBound; 4] = [
+        StepBound::Deck,
+        StepBound::Stability,
+        StepBound::Accuracy,
+        StepBound::Landing,
+    ];
+
+    /// A word for the run summary.
+    pub fn short_name(self) -> &'static str {
+        match self {
+            StepBound::Deck => "DT",
+            StepBound::Stability => "stability",
+            StepBound::Accuracy => "accuracy",
+            StepBound::Landing => "landing",
+        }
+    }
+
+    /// As the listing names it.
+    pub fn describe(self) -> &'static str {
+        match self {
+            StepBound::Deck => "the deck's DT",
+            StepBound::Stability => "stability (DTFRAC x critical step)",
+            StepBound::Accuracy => "accuracy (DTTOL)",
+            StepBound::Landing => "landing on an output instant, curve point or the end",
+        }
+    }
+}
+
+/// The steps one bound set: how many, when, and how long.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct BoundUse {
+    pub steps: u64,
+    /// Start times of the first and the last of them.
+    pub first: f64,
+    pub last: f64,
     pub smallest: f64,
     pub largest: f64,
+}
+
+/// What the step control did over a run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StepControl {
+    /// Times the stability step was changed by a re-estimate (DT blank only).
+    pub changes: u32,
+    /// The smallest and largest step taken.
+    pub smallest: f64,
+    pub largest: f64,
+    /// The steps each bound set, in the order of `StepBound::ALL` (all zero for a
+    /// mode without step control).
+    pub bounds: [BoundUse; 4],
 }
 
 impl StepControl {
@@ -74,7 +149,33 @@ impl StepControl {
             changes: 0,
             smallest: dt,
             largest: dt,
+            bounds: [BoundUse::default(); 4],
         }
+    }
+
+    /// A step of `dt` from time `t`, set by `bound`.
+    pub fn record(&mut self, bound: StepBound, t: f64, dt: f64) {
+        let u = &mut self.bounds[bound as usize];
+        if u.steps == 0 {
+            *u = BoundUse {
+                steps: 0,
+                first: t,
+                last: t,
+                smallest: dt,
+                largest: dt,
+            };
+        }
+        u.steps += 1;
+        u.last = t;
+        u.smallest = u.smallest.min(dt);
+        u.largest = u.largest.max(dt);
+        self.smallest = self.smallest.min(dt);
+        self.largest = self.largest.max(dt);
+    }
+
+    /// Whether a step control recorded its steps (the explicit integration).
+    pub fn recorded(&self) -> bool {
+        self.bounds.iter().any(|b| b.steps > 0)
     }
 }
 
@@ -99,6 +200,7 @@ impl StepPolicy {
         model: &Model,
         summary: &Summary,
         control: &mut StepControl,
+        stable: &mut f64,
     ) -> Option<String> {
         lin.update(&cd.rot, &cd.x, &cd.asm.points.pos);
         lin.update_families(cd.families(), &cd.kinematics(cd.time(), 0.0));
@@ -107,13 +209,13 @@ impl StepPolicy {
             .estimate(self.recheck_iterations, self.recheck_tolerance)
             .dt;
         if summary.time_step.from_deck {
-            if cd.dt > limit {
+            if *stable > limit {
                 return Some(format!(
                     "run stopped at t = {:.6e}: the time step {:.4e} from the deck exceeds the critical step \
                      {limit:.4e} of the model in its current configuration ({:.4e} at t = 0); reduce DT, or \
                      leave it blank so that hsm follows the estimate",
                     cd.time(),
-                    cd.dt,
+                    *stable,
                     summary.time_step.system
                 ));
             }
@@ -124,11 +226,9 @@ impl StepPolicy {
             return None;
         }
         let wanted = model.solution.dt_fraction * limit;
-        if wanted < cd.dt || wanted > self.raise_beyond * cd.dt {
-            cd.set_dt(wanted);
+        if wanted < *stable || wanted > self.raise_beyond * *stable {
+            *stable = wanted;
             control.changes += 1;
-            control.smallest = control.smallest.min(wanted);
-            control.largest = control.largest.max(wanted);
         }
         None
     }

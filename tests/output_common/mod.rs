@@ -19,15 +19,11 @@ pub fn model() -> Model {
         },
         solution: Solution {
             dt: Some(1e-5),
-            dt_fraction: 0.9,
-            end_time: 1.0,
             print_interval: 0.05,
             output_interval: 0.001,
             plot_interval: 0.02,
             gravity: Vec3::new(0.0, 0.0, -9.80665),
-            g_unit: 9.80665,
-            parallel_threshold: 4096,
-            analysis: Default::default(),
+            ..Solution::new(1.0)
         },
         bodies: vec![
             Body {

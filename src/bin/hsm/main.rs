@@ -200,15 +200,21 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
         Ok(Outcome::Integration(report)) => {
             let e = report.state.energies;
             let sc = report.step_control;
-            let steps = if sc.changes == 0 {
-                format!(
-                    "{} steps of {:.4e}",
-                    report.state.step, report.summary.time_step.used
-                )
+            let set_by: Vec<String> = hsm::solver::step_policy::StepBound::ALL
+                .into_iter()
+                .zip(sc.bounds)
+                .filter(|(_, u)| u.steps > 0)
+                .map(|(b, u)| format!("{} {}", u.steps, b.short_name()))
+                .collect();
+            let steps = if sc.largest <= sc.smallest * (1.0 + 1e-9) || !sc.recorded() {
+                format!("{} steps of {:.4e}", report.state.step, sc.largest)
             } else {
                 format!(
-                    "{} steps of {:.4e} to {:.4e} (the step followed the critical estimate {} times)",
-                    report.state.step, sc.smallest, sc.largest, sc.changes
+                    "{} steps of {:.4e} to {:.4e} (set by {})",
+                    report.state.step,
+                    sc.smallest,
+                    sc.largest,
+                    set_by.join(", ")
                 )
             };
             eprintln!(
@@ -218,6 +224,9 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
                 e.balance_error,
                 dir.display()
             );
+            for w in &report.warnings {
+                eprintln!("warning: {w}");
+            }
             ExitCode::SUCCESS
         }
         Err(e) if matches!(model.solution.analysis, hsm::model::Analysis::Modal(_)) => {

@@ -396,6 +396,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             Solution {
                 dt: ctl.dt,
                 dt_fraction: ctl.dt_fraction,
+                dt_tolerance: ctl.dt_tolerance,
                 print_interval: ctl.print.unwrap_or(defaults.print_interval),
                 output_interval: ctl.output.unwrap_or(defaults.output_interval),
                 plot_interval: ctl.plot.unwrap_or(defaults.plot_interval),

@@ -59,6 +59,7 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         end_time: None,
         dt: None,
         dt_fraction: Solution::DT_FRACTION,
+        dt_tolerance: Solution::DT_TOLERANCE,
         print: None,
         output: None,
         plot: None,
@@ -127,6 +128,18 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             _ => None,
         }
     };
+    if let Some(tol) = opt_real(&f[6], Solution::DT_TOLERANCE, sink) {
+        if (0.0..1.0).contains(&tol) {
+            c.dt_tolerance = tol;
+        } else {
+            range(
+                &f[6],
+                format!("DTTOL = {tol} is not in [0, 1)"),
+                "an accuracy tolerance 0 <= DTTOL < 1 (default 1E-4; 0: the stability limit alone)",
+                sink,
+            );
+        }
+    }
     c.print = iv(3, sink);
     c.output = iv(4, sink);
     c.plot = iv(5, sink);

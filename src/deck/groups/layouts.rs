@@ -16,6 +16,7 @@ pub const CONTROL1: &[Spec] = &[
     real("DTPRINT"),
     real("DTOUT"),
     real("DTPLOT"),
+    real("DTTOL"),
 ];
 pub const CONTROL2: &[Spec] = &[
     real("GX"),

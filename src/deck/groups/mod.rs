@@ -57,6 +57,7 @@ pub struct Control {
     pub end_time: Option<f64>,
     pub dt: Option<f64>,
     pub dt_fraction: f64,
+    pub dt_tolerance: f64,
     pub print: Option<f64>,
     pub output: Option<f64>,
     pub plot: Option<f64>,

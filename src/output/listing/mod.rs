@@ -111,6 +111,8 @@ pub struct Listing<W: Write = BufWriter<File>> {
     ctx: Option<Ctx>,
     /// Step changes during the run: count, smallest and largest step, last change time.
     step_changes: (u64, f64, f64, f64),
+    step_notes: Vec<String>,
+    warnings: Vec<String>,
     /// What a solution mode other than the explicit integration did (its iterations),
     /// printed in the termination section.
     solution: String,
@@ -224,6 +226,8 @@ impl<W: Write> Listing<W> {
             out,
             ctx: None,
             step_changes: (0, 0.0, 0.0, 0.0),
+            step_notes: Vec::new(),
+            warnings: Vec::new(),
             solution: String::new(),
             criteria: String::new(),
         }
@@ -443,18 +447,43 @@ impl<W: Write> ResultSink for Listing<W> {
                 .unwrap_or_default();
             writeln!(
                 self.out,
-                "  the time step followed the critical estimate {n} time{}: between{} and{} [{unit}], last at t ={}",
+                "  the stability step followed the critical estimate {n} time{}: between{} and{} [{unit}], last at t ={}",
                 if n == 1 { "" } else { "s" },
                 Sci(smallest),
                 Sci(largest),
                 Sci(last)
             )?;
         }
+        if !self.step_notes.is_empty() {
+            let unit = self
+                .ctx
+                .as_ref()
+                .map(|c| c.labels.time.clone())
+                .unwrap_or_default();
+            writeln!(self.out)?;
+            writeln!(
+                self.out,
+                "  what set the time step (times and steps in [{unit}]; docs/deck-format.md, *CONTROL):"
+            )?;
+            for line in &self.step_notes {
+                writeln!(self.out, "    {line}")?;
+            }
+        }
+        for w in &self.warnings {
+            writeln!(self.out)?;
+            writeln!(self.out, "  WARNING: {w}")?;
+        }
         self.out.flush()
     }
 
     fn solution_report(&mut self, text: &str) -> io::Result<()> {
         self.solution = text.to_string();
+        Ok(())
+    }
+
+    fn notes(&mut self, step_notes: &[String], warnings: &[String]) -> io::Result<()> {
+        self.step_notes = step_notes.to_vec();
+        self.warnings = warnings.to_vec();
         Ok(())
     }
 

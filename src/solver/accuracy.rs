@@ -1,0 +1,207 @@
+//! The accuracy bound of the explicit step (docs/theory.md, section 25).
+//!
+//! Zienkiewicz and Xie (1991) estimate the local error of a Newmark step from the
+//! change of acceleration over it, e = dt^2 (beta - 1/6) (a(n+1) - a(n)); for the
+//! central difference (beta = 0) it is dt^2 / 6 |delta a|. For a response at frequency
+//! omega the change over a step is at most omega dt times the acceleration's amplitude,
+//! and the central difference lengthens the period by (omega dt)^2 / 24 of itself
+//! (Hughes 1987, section 9.3). So the step is bounded by
+//!   dt <= sqrt(24 TOL) / rate,   rate = max over bodies |delta a| / (dt A),
+//! with A the largest acceleration seen so far, and at least the largest prescribed
+//! acceleration and gravity (rotations counted as L |alpha|, L the model's size): then
+//! no response the model shows has a period error above TOL. The prescribed bodies
+//! count too, so a pulse is followed as closely as the tissue's response to it.
+
+use super::central_difference::CentralDifference;
+use crate::model::{Curve, Extrapolation, Model, MotionKind, TimeFunction, Vec3};
+
+/// Watches the change of every body's acceleration from step to step.
+pub struct ResponseRate {
+    /// The model's size: rotations weigh as the acceleration of a point this far away.
+    length: f64,
+    a: Vec<Vec3>,
+    alpha: Vec<Vec3>,
+    /// The largest acceleration seen so far (of a body's centre, or L |alpha|).
+    peak: f64,
+    /// The rate held over about one period of itself (`observe`).
+    held: f64,
+    /// Bodies whose translations are prescribed (by a pulse): the response is measured
+    /// relative to their mean acceleration.
+    driven: Vec<usize>,
+}
+
+impl ResponseRate {
+    /// Starts from the accelerations at the integrator's current state.
+    pub fn new(model: &Model, cd: &CentralDifference) -> Self {
+        let nb = cd.a.len();
+        // The scale known before the run: gravity and the largest prescribed
+        // acceleration (a rotation's times L).
+        let length = super::statics::model_length(model);
+        let prescribed = model
+            .prescribed
+            .iter()
+            .filter(|p| p.kind == MotionKind::Acceleration)
+            .map(|p| {
+                let c = &model.curves[p.function.curve];
+                let arm = if p.dof < 3 { 1.0 } else { length };
+                arm * p.function.value_scale.abs() * c.y.iter().fold(0.0f64, |m, y| m.max(y.abs()))
+            })
+            .fold(model.solution.gravity.norm(), f64::max);
+        let mut r = ResponseRate {
+            length,
+            a: vec![Vec3::zeros(); nb],
+            alpha: vec![Vec3::zeros(); nb],
+            peak: prescribed,
+            held: 0.0,
+            driven: (0..nb)
+                .filter(|&b| {
+                    model
+                        .prescribed
+                        .iter()
+                        .any(|p| p.body == b && p.dof < 3 && p.kind == MotionKind::Acceleration)
+                })
+                .collect(),
+        };
+        r.observe(cd, 0.0);
+        r
+    }
+
+    /// The largest acceleration seen so far.
+    pub fn peak(&self) -> f64 {
+        self.peak
+    }
+
+    /// The rate of change of the response over the last step, of length `dt`:
+    /// max |delta a| / (dt A) (1 / time), 0 while nothing accelerates. Remembers the
+    /// accelerations for the next step.
+    pub fn observe(&mut self, cd: &CentralDifference, dt: f64) -> f64 {
+        let mut change: f64 = 0.0;
+        let mut peak = self.peak;
+        let (a_now, a_then, alpha_then) = (&cd.a[..], &mut self.a[..], &mut self.alpha[..]);
+        let reference = if self.driven.is_empty() {
+            Vec3::zeros()
+        } else {
+            self.driven.iter().map(|&b| a_now[b]).sum::<Vec3>() / self.driven.len() as f64
+        };
+        for b in 0..a_now.len() {
+            let alpha = self.length * cd.moment_acceleration(b);
+            let a = a_now[b] - reference;
+            let da = (a - a_then[b]).norm();
+            let dw = (alpha - alpha_then[b]).norm();
+            change = change.max(da).max(dw);
+            peak = peak.max(a.norm()).max(alpha.norm());
+            a_then[b] = a;
+            alpha_then[b] = alpha;
+        }
+        self.peak = peak;
+        let rate = if dt > 0.0 && peak > 0.0 {
+            change / (dt * peak)
+        } else {
+            0.0
+        };
+        // Over a cycle of a response at omega the change per step goes as |cos omega t|:
+        // the largest rate is held, decaying by e over a period 2 pi / rate, so that
+        // the step stays at its bound through the cycle instead of growing at each
+        // turning point.
+        let decayed = self.held * (-dt * self.held / std::f64::consts::TAU).exp();
+        self.held = rate.max(decayed);
+        self.held
+    }
+}
+
+/// The largest step whose period error is `tolerance` at `rate` (unbounded when the
+/// response does not change).
+pub fn accuracy_step(tolerance: f64, rate: f64) -> f64 {
+    if rate > 0.0 {
+        (24.0 * tolerance).sqrt() / rate
+    } else {
+        f64::INFINITY
+    }
+}
+
+/// The instants of model time in (0, `end`) that the steps land on for `f`: the
+/// breakpoints of its curve (kinks and jumps) that matter, in increasing order. A point
+/// of a tabulated curve matters when the change of slope there, times the shorter of
+/// the two spacings beside it, exceeds `KINK` of the curve's largest |value| (a pulse's
+/// start and end, the corners of a coarse table, a jump written as two close points);
+/// the points of a finely sampled smooth curve do not (a half-sine at 10 us spacing
+/// bends by 1e-7 of its peak per point), and the accuracy bound follows it instead.
+pub fn landing_instants(f: &TimeFunction, curves: &[Curve], end: f64) -> Vec<f64> {
+    const KINK: f64 = 1e-3;
+    let c = &curves[f.curve];
+    let n = c.x.len();
+    let peak = c.y.iter().fold(0.0f64, |m, y| m.max(y.abs()));
+    let slope = |i: usize| (c.y[i + 1] - c.y[i]) / (c.x[i + 1] - c.x[i]);
+    let mut out = Vec::new();
+    for k in 0..n {
+        let matters = if n == 1 {
+            false
+        } else if k == 0 || k == n - 1 {
+            // Beyond a held end the slope drops to zero; a linear end continues it.
+            let (s, h) = if k == 0 {
+                (slope(0), c.x[1] - c.x[0])
+            } else {
+                (slope(n - 2), c.x[n - 1] - c.x[n - 2])
+            };
+            c.extrapolation == Extrapolation::Hold && (s * h).abs() > KINK * peak
+        } else {
+            let h = (c.x[k] - c.x[k - 1]).min(c.x[k + 1] - c.x[k]);
+            ((slope(k) - slope(k - 1)) * h).abs() > KINK * peak
+        };
+        let t = (c.x[k] - f.time_start) * f.time_scale;
+        if matters && t > 0.0 && t < end {
+            out.push(t);
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn accuracy_step_keeps_the_period_error_at_the_tolerance() {
+        // omega dt = sqrt(24 TOL) gives (omega dt)^2 / 24 = TOL.
+        let (tol, omega) = (1e-4, 52.9);
+        let dt = accuracy_step(tol, omega);
+        assert!(((omega * dt).powi(2) / 24.0 / tol - 1.0).abs() < 1e-12);
+        assert_eq!(accuracy_step(tol, 0.0), f64::INFINITY);
+    }
+
+    #[test]
+    fn a_coarse_pulse_lands_on_its_corners_and_a_fine_one_on_its_ends_only() {
+        let f = TimeFunction {
+            curve: 0,
+            value_scale: 1.0,
+            // A curve in ms in a deck in s, starting at curve abscissa 10 ms.
+            time_scale: 1e-3,
+            time_start: 10.0,
+        };
+        let half_sine = |n: usize| {
+            let x: Vec<f64> = (0..n).map(|i| 50.0 * i as f64 / (n - 1) as f64).collect();
+            let y = x
+                .iter()
+                .map(|x| (std::f64::consts::PI * x / 50.0).sin())
+                .collect();
+            Curve {
+                id: 1,
+                x,
+                y,
+                extrapolation: Extrapolation::Hold,
+            }
+        };
+        let coarse = landing_instants(&f, &[half_sine(5)], 1.0);
+        let want = [0.0025, 0.0150, 0.0275, 0.040];
+        assert_eq!(coarse.len(), want.len(), "{coarse:?}");
+        for (a, b) in coarse.iter().zip(want) {
+            assert!((a - b).abs() < 1e-15, "{coarse:?}");
+        }
+        // 5001 points: none (each bends the curve by 1e-6 of its peak, its ends by
+        // 6e-4; the accuracy bound follows them).
+        let fine = landing_instants(&f, &[half_sine(5001)], 1.0);
+        assert!(fine.is_empty(), "{:?}", &fine[..fine.len().min(5)]);
+        // The end of the run cuts the list.
+        assert!(landing_instants(&f, &[half_sine(5)], 0.02).len() == 2);
+    }
+}

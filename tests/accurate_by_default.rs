@@ -1,0 +1,255 @@
+//! Issue 13, "accurate by default": with DT blank and the default DTTOL the explicit
+//! step answers to accuracy as well as stability (docs/theory.md, section 25). Each
+//! target of the issue is asserted here against its reference: the DRI half-sines and
+//! step of ../shared/data/README.md (Stech and Payne 1969; RK4 at 1 us), the MuJoCo RK4
+//! chain of ../shared/peers (tests/reference/peer_chain_ref_n8.csv), and the energy
+//! balance.
+
+use hsm::deck::read_file;
+use hsm::model::Model;
+use hsm::solver::driver::Integrator;
+use hsm::solver::explicit::Explicit;
+use hsm::solver::run::summary;
+use std::path::Path;
+
+fn deck(name: &str) -> Model {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("decks")
+        .join(name);
+    read_file(&path).unwrap_or_else(|e| panic!("{e}")).model
+}
+
+/// The DRI of `model` from every step (not only the output states) with the step
+/// control only bounded by accuracy and stability (no output instant to land on), and
+/// the number of steps.
+fn dri_every_step(model: &Model) -> (f64, u64) {
+    let omega2 = match model.springs[0].law {
+        hsm::model::SpringLaw::Linear { stiffness } => stiffness / model.bodies[1].mass,
+        _ => unreachable!("the DRI decks use a linear spring"),
+    };
+    let mut ex = Explicit::new(model, summary(model), None);
+    let mut state = ex.new_state();
+    let mut max_compression: f64 = 0.0;
+    let end = model.solution.end_time;
+    // The last three states (t, compression): at a maximum the parabola through them
+    // gives the peak between steps, so that what is measured is the integration's
+    // error, not the sampling of the peak by the steps.
+    let mut last = [(0.0, 0.0); 3];
+    while !ex.finished() {
+        ex.advance(end).unwrap();
+        ex.fill_state(&mut state);
+        let c = model.springs[0].free_length - state.springs[0].length;
+        last = [last[1], last[2], (state.time, c)];
+        let [(t0, c0), (t1, c1), (t2, c2)] = last;
+        if c1 >= c0 && c1 >= c2 && t0 < t1 {
+            // Peak of the parabola through three points.
+            let d01 = (c1 - c0) / (t1 - t0);
+            let d12 = (c2 - c1) / (t2 - t1);
+            let curvature = (d12 - d01) / (t2 - t0);
+            let slope1 = d01 + curvature * (t1 - t0);
+            let peak = if curvature < 0.0 {
+                c1 - slope1 * slope1 / (4.0 * curvature)
+            } else {
+                c1
+            };
+            max_compression = max_compression.max(peak);
+        }
+        max_compression = max_compression.max(c);
+    }
+    (omega2 * max_compression / model.solution.g_unit, state.step)
+}
+
+#[test]
+fn dri_with_dt_blank_and_no_output_bound_within_a_thousandth() {
+    for (name, published) in [
+        ("dri_step.hsm", hsm::analytic::dri_step(10.0, 0.224)),
+        ("dri_halfsine_10g_100ms.hsm", 13.372),
+        ("dri_halfsine_20g_50ms.hsm", 20.885),
+        ("dri_halfsine_15g_200ms.hsm", 17.656),
+    ] {
+        let mut model = deck(name);
+        model.solution.dt = None;
+        let (dri, steps) = dri_every_step(&model);
+        let rel = (dri - published).abs() / published;
+        eprintln!("{name}: DRI {dri:.5} against {published:.5} ({rel:.2e}) in {steps} steps");
+        assert!(rel < 1e-3, "{name}: {dri} against {published}");
+    }
+}
+
+/// Runs `model` into a fresh folder; returns its report and the folder.
+fn run_into(model: &Model, name: &str) -> (hsm::solver::RunReport, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("hsm-accurate-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    match hsm::solver::run::run_in_folder(model, &dir, name, &mut |_, _| {}) {
+        Ok(hsm::solver::run::Outcome::Integration(report)) => (*report, dir),
+        Ok(_) => panic!("not a time integration"),
+        Err(e) => panic!("{name}: {e}"),
+    }
+}
+
+/// The columns `names` of a CSV file hsm wrote.
+fn columns(path: &Path, names: &[&str]) -> Vec<Vec<f64>> {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let idx: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            header
+                .iter()
+                .position(|h| h == n)
+                .unwrap_or_else(|| panic!("{n}"))
+        })
+        .collect();
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    idx.iter()
+        .map(|&i| rows.iter().map(|r| r[i]).collect())
+        .collect()
+}
+
+/// Largest differences from the MuJoCo RK4 reference at its 501 instants: head x,
+/// head rotation about y, leg-0 force; and the largest energy balance error as a
+/// fraction of the largest kinetic energy.
+fn chain_errors(dir: &Path) -> ([f64; 3], f64) {
+    let reference = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/reference/peer_chain_ref_n8.csv"
+    ))
+    .unwrap();
+    let rows: Vec<Vec<f64>> = reference
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let b = columns(
+        &dir.join("bodies.csv"),
+        &["t [s]", "B9.x [m]", "B9.ry [rad]"],
+    );
+    let s = columns(&dir.join("springs.csv"), &["S1.force [N]"]);
+    assert_eq!(b[0].len(), rows.len(), "one CSV row per reference instant");
+    let mut err = [0.0f64; 3];
+    for (k, r) in rows.iter().enumerate() {
+        assert!(
+            (b[0][k] - r[0]).abs() < 1e-15,
+            "row {k} at t = {} not {}",
+            b[0][k],
+            r[0]
+        );
+        let got = [b[1][k], b[2][k], s[0][k]];
+        // Reference columns: t, head_x, head_z, head_rot_y, leg_force.
+        for (c, col) in [1, 3, 4].into_iter().enumerate() {
+            err[c] = err[c].max((got[c] - r[col]).abs());
+        }
+    }
+    let e = columns(
+        &dir.join("energies.csv"),
+        &["E.kinetic [N*m]", "E.balance_error [N*m]"],
+    );
+    let peak = e[0].iter().fold(0.0f64, |m, x| m.max(*x));
+    let worst = e[1].iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    (err, worst / peak)
+}
+
+/// The peer chain N = 8 (../shared/peers/chain_problem.md) from decks/chain_n8.hsm with
+/// DT blank: the issue's targets 1e-5 m head position, 1e-4 rad head rotation, 1 N leg
+/// force and an energy balance error below 1e-3 of the peak kinetic energy; the CSV rows
+/// fall on the reference's instants k 0.5 ms exactly (501 rows).
+#[test]
+fn peer_chain_n8_with_dt_blank_meets_the_targets_on_the_exact_output_grid() {
+    let mut model = deck("chain_n8.hsm");
+    model.solution.dt = None;
+    let (report, dir) = run_into(&model, "chain_n8_blank");
+    let (err, energy) = chain_errors(&dir);
+    eprintln!(
+        "chain N = 8, DT blank: {} steps; head x {:.2e} m, rot y {:.2e} rad, leg force {:.3} N; energy {:.2e} of peak kinetic",
+        report.state.step, err[0], err[1], err[2], energy
+    );
+    assert!(err[0] < 1e-5 && err[1] < 1e-4 && err[2] < 1.0, "{err:?}");
+    assert!(energy < 1e-3, "{energy}");
+    let bound = &report.step_control.bounds[hsm::solver::step_policy::StepBound::Accuracy as usize];
+    assert!(
+        bound.steps > report.state.step / 2,
+        "accuracy set most steps: {bound:?}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// A 0.25 s run at DTOUT = 5e-4 with DT blank writes 501 rows at t = k DTOUT exactly
+/// (the issue: 490 rows, spacing drifting between 0.49878 and 0.50128 ms), and the plot
+/// frames fall on k DTPLOT.
+#[test]
+fn output_rows_fall_on_the_exact_grid_with_dt_blank() {
+    let mut model = deck("chain_n8.hsm");
+    model.solution.dt = None;
+    model.solution.dt_tolerance = 1e-4;
+    model.solution.end_time = 0.25;
+    let (_, dir) = run_into(&model, "grid");
+    let t = &columns(&dir.join("energies.csv"), &["t [s]"])[0];
+    assert_eq!(t.len(), 501);
+    for (k, &tk) in t.iter().enumerate() {
+        assert_eq!(tk, k as f64 * 5e-4, "row {k}");
+    }
+    let _ = std::fs::remove_dir_all(dir);
+}
+
+/// The step control against a fixed step: on the DRI decks (their integration error,
+/// the peak read between steps), the steps a fixed step needs for the accuracy of DT
+/// blank, n_fixed sqrt(e_fixed / e) by the scheme's second order from a fixed run of
+/// the same count, against the steps DT blank took. Measured (2026-12-17): the step
+/// pulse 682 against 1058 fixed; the half-sines 812 against 714, 994 against 1086, 368
+/// against 355: fewer, or within 14 % of a fixed step chosen afterwards (which a user
+/// cannot choose without a convergence study). Asserted: no more than 1.2 times.
+#[test]
+fn dri_adaptive_steps_against_a_fixed_step_of_the_same_accuracy() {
+    for (name, published) in [
+        ("dri_step.hsm", hsm::analytic::dri_step(10.0, 0.224)),
+        ("dri_halfsine_10g_100ms.hsm", 13.372),
+        ("dri_halfsine_20g_50ms.hsm", 20.885),
+        ("dri_halfsine_15g_200ms.hsm", 17.656),
+    ] {
+        let mut model = deck(name);
+        model.solution.dt = None;
+        let (dri, steps) = dri_every_step(&model);
+        model.solution.dt = Some(model.solution.end_time / steps as f64);
+        let (fixed, fixed_steps) = dri_every_step(&model);
+        let (e, ef) = (
+            (dri / published - 1.0).abs(),
+            (fixed / published - 1.0).abs(),
+        );
+        let needed = fixed_steps as f64 * (ef / e).sqrt();
+        eprintln!(
+            "{name}: DT blank {steps} steps, error {e:.2e}; {fixed_steps} fixed steps {ef:.2e}; a fixed step needs {needed:.0} for {e:.2e}"
+        );
+        assert!(
+            (steps as f64) <= 1.2 * needed,
+            "{name}: {steps} against {needed}"
+        );
+    }
+}
+
+/// The chain N = 8 at the step count of DT blank, with a fixed step instead: printed
+/// for docs/deck-format.md's comparison; the leg force, the quantity of the stiff
+/// legs, is at least as accurate with the chosen steps.
+#[test]
+fn chain_adaptive_steps_against_fixed_steps_of_the_same_count() {
+    let mut model = deck("chain_n8.hsm");
+    model.solution.dt = None;
+    let (report, dir) = run_into(&model, "chain_adaptive");
+    let (adaptive, _) = chain_errors(&dir);
+    let _ = std::fs::remove_dir_all(dir);
+    let steps = report.state.step;
+    model.solution.dt = Some(model.solution.end_time / steps as f64);
+    let (report, dir) = run_into(&model, "chain_fixed");
+    let (fixed, _) = chain_errors(&dir);
+    let _ = std::fs::remove_dir_all(dir);
+    eprintln!(
+        "chain N = 8: {steps} adaptive steps: {adaptive:?}; {} fixed steps: {fixed:?}",
+        report.state.step
+    );
+    assert!(
+        adaptive[2] <= fixed[2] * 1.05,
+        "leg force {adaptive:?} against {fixed:?}"
+    );
+}
