@@ -253,3 +253,34 @@ fn chain_adaptive_steps_against_fixed_steps_of_the_same_count() {
         "leg force {adaptive:?} against {fixed:?}"
     );
 }
+
+/// A step far too coarse for the response (DTTOL = 0: the stability limit alone, 0.9 of
+/// the critical step of the DRI model, and one output at the end) gives an energy
+/// balance error beyond 1 % of the peak kinetic energy, and the listing warns, naming
+/// the likely cause; the default step gives none.
+#[test]
+fn energy_balance_error_beyond_one_percent_is_warned() {
+    let mut model = deck("dri_halfsine_20g_50ms.hsm");
+    model.solution.dt = None;
+    model.solution.dt_tolerance = 0.0;
+    model.solution.output_interval = model.solution.end_time;
+    model.solution.print_interval = model.solution.end_time;
+    model.solution.plot_interval = model.solution.end_time;
+    let (report, dir) = run_into(&model, "coarse");
+    let listing = std::fs::read_to_string(dir.join("coarse.lst")).unwrap();
+    assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
+    assert!(
+        report.warnings[0].contains("lower DTTOL"),
+        "{}",
+        report.warnings[0]
+    );
+    assert!(
+        listing.contains("WARNING: the energy balance error"),
+        "{listing}"
+    );
+    let _ = std::fs::remove_dir_all(dir);
+    model.solution.dt_tolerance = hsm::model::Solution::DT_TOLERANCE;
+    let (report, dir) = run_into(&model, "default");
+    assert!(report.warnings.is_empty(), "{:?}", report.warnings);
+    let _ = std::fs::remove_dir_all(dir);
+}

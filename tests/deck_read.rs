@@ -44,6 +44,35 @@ fn title_units_and_control_defaults() {
     assert_eq!(s.gravity, Vec3::new(0.0, 0.0, -9.80665e-3));
     assert_eq!(s.g_unit, 9.80665e-3);
     assert_eq!(s.parallel_threshold, 16);
+    assert_eq!(s.dt_tolerance, Solution::DT_TOLERANCE);
+}
+
+/// DTTOL, columns 61-70 of *CONTROL card 1: read, 0 allowed (stability alone), a value
+/// outside [0, 1) is E113 at its value.
+#[test]
+fn control_dttol_is_read_and_checked() {
+    let text = valid_text();
+    let line = text
+        .lines()
+        .skip_while(|l| !l.starts_with("*CONTROL"))
+        .find(|l| !l.starts_with('*') && !l.starts_with('$'))
+        .unwrap();
+    let with = |tol: &str| {
+        let card = format!("{:<60}{tol:>10}", line);
+        text.replacen(line, &card, 1)
+    };
+    let m = read_str(&with("1E-5"), "t.hsm").unwrap().model;
+    assert_eq!(m.solution.dt_tolerance, 1e-5);
+    let m = read_str(&with("0."), "t.hsm").unwrap().model;
+    assert_eq!(m.solution.dt_tolerance, 0.0);
+    let e = read_str(&with("1.5"), "t.hsm").unwrap_err();
+    let d = &e.errors[0];
+    // The caret under the value, right-justified in columns 61-70.
+    assert_eq!(
+        (d.id, d.column, d.field.as_str()),
+        ("E113", 68, "DTTOL"),
+        "{e}"
+    );
 }
 
 #[test]
