@@ -47,3 +47,28 @@ fn parallel_element_loops_equal_serial_bit_for_bit() {
     // And the run did something: the pulse has reached body 3.
     assert!(serial.bodies[3].position.x.abs() > 1e-6);
 }
+
+/// With DT blank the step sequence itself depends on the results (the accuracy bound
+/// reads every body's acceleration): the whole run, one thread and two, still gives the
+/// same bits, and so the same steps.
+#[test]
+fn dt_blank_runs_take_the_same_steps_and_bits_on_one_thread_and_two() {
+    let mut model = hexapod_chain(100, 1e-5, 1001);
+    model.solution.dt = None;
+    model.solution.end_time = 0.02;
+    let run = |threshold: usize| {
+        let mut m = model.clone();
+        m.solution.parallel_threshold = threshold;
+        hsm::solver::run(&m, &mut hsm::output::Discard, &mut |_, _| {})
+            .unwrap()
+            .state
+    };
+    let serial = run(usize::MAX);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    let parallel = pool.install(|| run(0));
+    assert!(serial == parallel, "two threads differ from one");
+    assert!(serial.step > 100, "{} steps", serial.step);
+}
