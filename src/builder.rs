@@ -70,12 +70,16 @@ impl ModelBuilder {
 
     pub fn curve(&mut self, x: &[f64], y: &[f64], extrapolation: Extrapolation) -> usize {
         let id = (self.model.curves.len() + 1) as u32;
-        self.model.curves.push(Curve {
-            id,
-            x: x.to_vec(),
-            y: y.to_vec(),
-            extrapolation,
-        });
+        self.model
+            .curves
+            .push(Curve::tabulated(id, x.to_vec(), y.to_vec(), extrapolation));
+        id as usize - 1
+    }
+
+    /// Adds a closed-form pulse curve; returns its index.
+    pub fn pulse(&mut self, shape: crate::model::PulseShape) -> usize {
+        let id = (self.model.curves.len() + 1) as u32;
+        self.model.curves.push(Curve::pulse(id, shape));
         id as usize - 1
     }
 

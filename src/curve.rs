@@ -1,10 +1,38 @@
-//! Evaluation of tabulated functions: piecewise linear between points, held or
-//! linearly extrapolated outside (see `Extrapolation`), plus the exact integral of
-//! that piecewise-linear function (for spring strain energy).
+//! Evaluation of curves: tabulated functions, piecewise linear between points, held
+//! or linearly extrapolated outside (see `Extrapolation`), and closed-form pulse
+//! shapes (`pulse`), each with its exact integral (for spring strain energy) and its
+//! breakpoints (for the step control).
 
-use crate::model::{Curve, Extrapolation, TimeFunction};
+mod pulse;
+
+pub use pulse::SAMPLE_SEGMENTS;
+
+use crate::model::{Curve, Extrapolation, PulseShape, TimeFunction};
 
 impl Curve {
+    /// A tabulated curve: points (x, y), abscissae strictly increasing.
+    pub fn tabulated(id: u32, x: Vec<f64>, y: Vec<f64>, extrapolation: Extrapolation) -> Self {
+        Curve {
+            id,
+            x,
+            y,
+            extrapolation,
+            shape: None,
+        }
+    }
+
+    /// A closed-form pulse, with its sampling (`PulseShape::sample`) as points.
+    pub fn pulse(id: u32, shape: PulseShape) -> Self {
+        let (x, y) = shape.sample();
+        Curve {
+            id,
+            x,
+            y,
+            extrapolation: Extrapolation::Hold,
+            shape: Some(shape),
+        }
+    }
+
     /// Index i of the segment [x_i, x_{i+1}] used for abscissa `x`
     /// (the first or last segment outside the range). Needs at least two points.
     fn segment(&self, x: f64) -> usize {
@@ -15,7 +43,11 @@ impl Curve {
     }
 
     /// Value at `x`.
+    #[inline]
     pub fn eval(&self, x: f64) -> f64 {
+        if let Some(p) = &self.shape {
+            return p.eval(x);
+        }
         let n = self.x.len();
         if n == 1 {
             return self.y[0];
@@ -35,6 +67,9 @@ impl Curve {
     /// Slope of the function at `x` (of the segment that contains it; zero where a
     /// held end applies).
     pub fn slope(&self, x: f64) -> f64 {
+        if let Some(p) = &self.shape {
+            return p.slope(x);
+        }
         let n = self.x.len();
         if n == 1 {
             return 0.0;
@@ -49,6 +84,9 @@ impl Curve {
 
     /// Largest |slope| of the function (used for the critical time step of springs).
     pub fn max_abs_slope(&self) -> f64 {
+        if let Some(p) = &self.shape {
+            return p.max_abs_slope();
+        }
         self.x
             .windows(2)
             .zip(self.y.windows(2))
@@ -56,9 +94,25 @@ impl Curve {
             .fold(0.0, f64::max)
     }
 
-    /// Exact integral of the piecewise-linear function from 0 to `x` (negative for x < 0).
+    /// Exact integral of the function (piecewise linear, or the pulse's closed form)
+    /// from 0 to `x` (negative for x < 0).
     pub fn integral_from_zero(&self, x: f64) -> f64 {
+        if let Some(p) = &self.shape {
+            return p.integral_to(x) - p.integral_to(0.0);
+        }
         self.integral_to(x) - self.integral_to(0.0)
+    }
+
+    /// The smallest abscissa > `x` where the function has a corner or a jump: the
+    /// next point of a tabulated curve, the next of a pulse's start, corners and end
+    /// (`PulseShape::breakpoints`); None past the last. Binary search, no allocation.
+    #[inline]
+    pub fn next_breakpoint(&self, x: f64) -> Option<f64> {
+        if let Some(p) = &self.shape {
+            return p.next_breakpoint(x);
+        }
+        let p = self.x.partition_point(|&xi| xi <= x);
+        self.x.get(p).copied()
     }
 
     /// Integral from the first abscissa to `x`, extending the function as `eval` does.
@@ -89,8 +143,27 @@ impl Curve {
 
 impl TimeFunction {
     /// value_scale * curve(time_start + t / time_scale).
+    #[inline]
     pub fn eval(&self, curves: &[Curve], t: f64) -> f64 {
         self.value_scale * curves[self.curve].eval(self.time_start + t / self.time_scale)
+    }
+
+    /// The smallest model time > `t` at which the curve has a breakpoint
+    /// (`Curve::next_breakpoint` mapped by t = (x - time_start) * time_scale, with
+    /// time_scale > 0); None past the last. A breakpoint that rounds back to `t` or
+    /// before is passed over; the one returned may lie within rounding of `t`.
+    #[inline]
+    pub fn next_breakpoint(&self, curves: &[Curve], t: f64) -> Option<f64> {
+        let c = &curves[self.curve];
+        let mut x = self.time_start + t / self.time_scale;
+        loop {
+            let b = c.next_breakpoint(x)?;
+            let tb = (b - self.time_start) * self.time_scale;
+            if tb > t {
+                return Some(tb);
+            }
+            x = b;
+        }
     }
 }
 
@@ -99,12 +172,7 @@ mod tests {
     use super::*;
 
     fn curve(x: &[f64], y: &[f64], e: Extrapolation) -> Curve {
-        Curve {
-            id: 1,
-            x: x.to_vec(),
-            y: y.to_vec(),
-            extrapolation: e,
-        }
+        Curve::tabulated(1, x.to_vec(), y.to_vec(), e)
     }
 
     #[test]
@@ -157,5 +225,42 @@ mod tests {
             ..f
         };
         assert!((shifted.eval(&c, 0.0) - 0.5 * 9.80665).abs() < 1e-12);
+    }
+
+    #[test]
+    fn tabulated_breakpoints_are_the_next_point() {
+        let c = curve(&[0.0, 1.0, 3.0], &[0.0, 2.0, 0.0], Extrapolation::Hold);
+        assert_eq!(c.next_breakpoint(-5.0), Some(0.0));
+        assert_eq!(c.next_breakpoint(0.0), Some(1.0));
+        assert_eq!(c.next_breakpoint(0.999), Some(1.0));
+        assert_eq!(c.next_breakpoint(1.0), Some(3.0));
+        assert_eq!(c.next_breakpoint(3.0), None);
+        // In model time: curve in ms from TSTART = 1 ms, TSF = 1e-3 (deck in s).
+        let f = TimeFunction {
+            curve: 0,
+            value_scale: 1.0,
+            time_scale: 1e-3,
+            time_start: 1.0,
+        };
+        let cs = [c];
+        assert_eq!(f.next_breakpoint(&cs, -1.0), Some(-1e-3));
+        let b = f.next_breakpoint(&cs, 0.0).unwrap();
+        assert!((b - 2e-3).abs() < 1e-18, "{b}");
+        assert_eq!(f.next_breakpoint(&cs, 2e-3), None);
+    }
+
+    #[test]
+    fn a_curve_with_a_shape_evaluates_the_shape() {
+        // A half-sine used as a law from x = -1 (abscissa): its integral from 0.
+        let p = PulseShape::half_sine(2.0, 4.0, -1.0);
+        let c = Curve::pulse(3, p);
+        let pi = std::f64::consts::PI;
+        assert_eq!(c.eval(1.0), 2.0);
+        assert!((c.slope(0.0) - 2.0 * pi / 4.0 * (pi / 4.0).cos()).abs() < 1e-15);
+        // 2 A D / pi (1 - cos(pi tau / D)) / 2 between tau = 1 and tau = 3.
+        let want = 8.0 / pi * ((pi / 4.0).cos() - (3.0 * pi / 4.0).cos());
+        assert!((c.integral_from_zero(2.0) - want).abs() < 1e-14);
+        assert_eq!(c.max_abs_slope(), 2.0 * pi / 4.0);
+        assert_eq!(c.next_breakpoint(0.0), Some(3.0));
     }
 }

@@ -296,13 +296,54 @@ pub enum Extrapolation {
     Linear,
 }
 
-/// A tabulated function, linear between points; abscissae strictly increasing.
+/// A function of one variable: tabulated (linear between points; abscissae strictly
+/// increasing) or a closed-form pulse shape.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Curve {
     pub id: u32,
+    /// The points of a tabulated curve; for a pulse shape a faithful sampling of it
+    /// (`PulseShape::sample`) for the listing, plots and checks that need points.
     pub x: Vec<f64>,
     pub y: Vec<f64>,
     pub extrapolation: Extrapolation,
+    /// A closed-form pulse: when present, `eval`, `slope`, `max_abs_slope`,
+    /// `integral_from_zero` and `next_breakpoint` use it and not the points.
+    pub shape: Option<PulseShape>,
+}
+
+/// The closed-form pulse shapes of `*CURVE` (docs/theory.md, section 6.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PulseKind {
+    /// A sin(pi tau / D) on [0, D].
+    HalfSine,
+    /// A sin^2(pi tau / D) = A (1 - cos(2 pi tau / D)) / 2 on [0, D].
+    Haversine,
+    /// Linear from 0 to A over the rise time, back to 0 over D - rise.
+    Triangle,
+    /// Linear to A over the rise time, A, linear to 0 over the fall time.
+    Trapezoid,
+    /// A from the start on, for D (a rectangular pulse) or for ever (D infinite).
+    Step,
+    /// Linear from 0 to A over D, then held at A.
+    Ramp,
+}
+
+/// A closed-form pulse of amplitude `amplitude` that starts at abscissa `start`:
+/// zero before it, tau = x - start inside, zero after `start + duration` (the ramp
+/// and the held step keep their last value). Build it with the named constructors,
+/// which check the parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PulseShape {
+    pub kind: PulseKind,
+    pub amplitude: f64,
+    pub start: f64,
+    /// Length of the pulse, > 0 (abscissa units); infinite for a held step.
+    pub duration: f64,
+    /// Rise time (triangle: start to peak; trapezoid: start to plateau; ramp: the
+    /// duration); 0 for the other shapes.
+    pub rise: f64,
+    /// Fall time (trapezoid; triangle: duration - rise); 0 for the other shapes.
+    pub fall: f64,
 }
 
 /// What `*FILTER` did to a curve: the SAE J211-1 channel filter of class `cfc` (Hz)

@@ -163,6 +163,7 @@ fn tangent_matches_finite_differences_normal_slip_stick_and_tabulated() {
         x: vec![0.0, 0.005, 0.02],
         y: vec![0.0, 50.0, 600.0],
         extrapolation: Extrapolation::Linear,
+        shape: None,
     };
     let law = PenetrationLaw::Tabulated {
         curve: 0,

@@ -59,6 +59,7 @@ pub fn model() -> Model {
             x: vec![0.0, 0.05, 0.1],
             y: vec![0.0, 20.0, 0.0],
             extrapolation: Extrapolation::Hold,
+            shape: None,
         }],
         filters: vec![],
         springs: vec![Spring {

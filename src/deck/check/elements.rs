@@ -505,16 +505,7 @@ fn hydrodynamics(raw: &Raw, refs: &mut Refs, sink: &mut Sink) -> Vec<Hydrodynami
         };
         if let BulkResponse::Tabulated { curve, .. } = response {
             let c = &raw.curves[curve];
-            let at_zero = crate::model::Curve {
-                id: 0,
-                x: c.x.clone(),
-                y: c.y.clone(),
-                extrapolation: if c.linear {
-                    crate::model::Extrapolation::Linear
-                } else {
-                    crate::model::Extrapolation::Hold
-                },
-            };
+            let at_zero = c.to_curve();
             if c.complete && !c.x.is_empty() && at_zero.eval(0.0) != 0.0 {
                 sink.warn(
                     "W312",

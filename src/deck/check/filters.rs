@@ -16,7 +16,7 @@ pub(super) struct FilteredCurve {
     pub filter: CurveFilter,
 }
 
-/// Checks every filter card against the curves (E281, E284, E285; W320, W321) and
+/// Checks every filter card against the curves (E195, E281, E284, E285; W320, W321) and
 /// filters the curves that pass.
 pub(super) fn filters(raw: &Raw, refs: &Refs, sink: &mut Sink) -> Vec<FilteredCurve> {
     let mut out = Vec::new();
@@ -49,6 +49,18 @@ pub(super) fn filters(raw: &Raw, refs: &Refs, sink: &mut Sink) -> Vec<FilteredCu
             continue;
         }
         let c = &raw.curves[i];
+        if let Some(p) = &c.shape {
+            sink.error(
+                "E195",
+                &f.curve_loc,
+                format!(
+                    "*FILTER names curve {id}, the closed-form pulse shape {}: it is exact and has nothing to filter",
+                    p.kind.word()
+                ),
+                "the id of a tabulated (measured) curve",
+            );
+            continue;
+        }
         // A curve with unreadable points or abscissae out of order is reported (E210,
         // E211) and left alone.
         if !c.complete || c.x.len() < 2 || c.x.windows(2).any(|w| w[1] <= w[0]) {

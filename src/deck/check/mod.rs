@@ -10,8 +10,8 @@ mod surfaces;
 use super::diagnostic::{Loc, Sink};
 use super::groups::{OutKind, Raw};
 use crate::model::{
-    AppliedLoad, Body, Curve, DOF_NAMES, Extrapolation, Model, MotionKind, NodeRef, OutputRequests,
-    PlotRequest, PrescribedMotion, SecondaryNode, Solution, Spring, SpringAction, SpringLaw, Vec3,
+    AppliedLoad, Body, Curve, DOF_NAMES, Model, MotionKind, NodeRef, OutputRequests, PlotRequest,
+    PrescribedMotion, SecondaryNode, Solution, Spring, SpringAction, SpringLaw, Vec3,
 };
 use refs::Refs;
 use std::collections::HashMap;
@@ -367,20 +367,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             position: s.position.unwrap_or_default(),
         })
         .collect();
-    let mut curves: Vec<Curve> = raw
-        .curves
-        .into_iter()
-        .map(|c| Curve {
-            id: c.id.unwrap_or(0),
-            x: c.x,
-            y: c.y,
-            extrapolation: if c.linear {
-                Extrapolation::Linear
-            } else {
-                Extrapolation::Hold
-            },
-        })
-        .collect();
+    let mut curves: Vec<Curve> = raw.curves.iter().map(|c| c.to_curve()).collect();
     let mut filters = Vec::new();
     for f in filtered {
         let c = &mut curves[f.filter.curve];

@@ -68,7 +68,7 @@ impl Refs {
         let mut curves = HashMap::new();
         for (i, c) in raw.curves.iter().enumerate() {
             define(&mut curves, c.id, &c.id_loc, i, "E202", "curve", sink);
-            if c.complete {
+            if c.complete && c.shape.is_none() {
                 for k in 1..c.x.len() {
                     if c.x[k] <= c.x[k - 1] {
                         sink.error(

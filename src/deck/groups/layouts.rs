@@ -72,6 +72,14 @@ pub const PRIMARY2: &[Spec] = &[
 ];
 pub const SECONDARY: &[Spec] = &[int("ID"), int("PID"), real("X"), real("Y"), real("Z")];
 pub const CURVE_DEF: &[Spec] = &[int("LCID"), int("NPTS"), int("EXTRAP"), text("TITLE", 50)];
+/// The parameter card of a pulse shape (NPTS holding a shape word).
+pub const CURVE_SHAPE: &[Spec] = &[
+    real("AMP"),
+    real("DUR"),
+    real("START"),
+    real("RISE"),
+    real("FALL"),
+];
 pub const CURVE_PTS: &[Spec] = &[
     real("X1"),
     real("Y1"),

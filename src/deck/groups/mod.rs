@@ -98,10 +98,32 @@ pub struct RawCurve {
     pub linear: bool,
     pub x: Vec<f64>,
     pub y: Vec<f64>,
-    /// Location of each point's abscissa field.
+    /// Location of each point's abscissa field (none for a pulse shape).
     pub x_locs: Vec<Loc>,
-    /// All point fields read and the count matched.
+    /// All point fields read and the count matched (a pulse shape: its parameters
+    /// read and valid).
     pub complete: bool,
+    /// A closed-form pulse (its sampling in x, y).
+    pub shape: Option<crate::model::PulseShape>,
+}
+
+impl RawCurve {
+    /// The model's curve for these points or this shape.
+    pub fn to_curve(&self) -> crate::model::Curve {
+        match self.shape {
+            Some(p) => crate::model::Curve::pulse(self.id.unwrap_or(0), p),
+            None => crate::model::Curve::tabulated(
+                self.id.unwrap_or(0),
+                self.x.clone(),
+                self.y.clone(),
+                if self.linear {
+                    crate::model::Extrapolation::Linear
+                } else {
+                    crate::model::Extrapolation::Hold
+                },
+            ),
+        }
+    }
 }
 
 #[derive(Debug, Clone)]

@@ -134,6 +134,7 @@ mod tests {
             x: vec![0.0, 0.01, 0.02],
             y: vec![0.0, 1.0, 3.0],
             extrapolation: Extrapolation::Linear,
+            shape: None,
         };
         let law = BulkLaw {
             response: BulkResponse::Tabulated {

@@ -191,6 +191,9 @@ impl<W: Write> Listing<W> {
             if let Some(f) = model.filters.iter().find(|f| f.curve == i) {
                 writeln!(w, "{}", filter_line(f))?;
             }
+            if let Some(p) = &c.shape {
+                writeln!(w, "{}", shape_line(p))?;
+            }
             writeln!(w, "{:>ID_W$}{:>COL_W$}{:>COL_W$}", "point", "x", "y")?;
             for (k, (x, y)) in c.x.iter().zip(&c.y).enumerate() {
                 writeln!(w, "{:>ID_W$}{}{}", k + 1, Sci(*x), Sci(*y))?;
@@ -295,6 +298,30 @@ impl<W: Write> Listing<W> {
         }
         Ok(())
     }
+}
+
+/// The note under a pulse-shape curve: its parameters, and that the points are a
+/// sampling (the run uses the closed form).
+fn shape_line(p: &crate::model::PulseShape) -> String {
+    use crate::model::PulseKind;
+    let v = |x: f64| format!("{:1}", Sci(x));
+    let mut s = format!(
+        "       pulse shape {}: amplitude {} start {} duration {}",
+        p.kind.word(),
+        v(p.amplitude),
+        v(p.start),
+        if p.duration.is_finite() {
+            v(p.duration)
+        } else {
+            "unlimited (held)".to_string()
+        }
+    );
+    match p.kind {
+        PulseKind::Triangle => s += &format!(" rise {}", v(p.rise)),
+        PulseKind::Trapezoid => s += &format!(" rise {} fall {}", v(p.rise), v(p.fall)),
+        _ => {}
+    }
+    s + "\n       evaluated in closed form; the points below are a sampling of it"
 }
 
 /// The `*FILTER` note under a filtered curve: class, abscissa unit, resampling.
