@@ -8,6 +8,62 @@ pub fn dri_step(a_g: f64, zeta: f64) -> f64 {
     a_g * (1.0 + (-PI * zeta / (1.0 - zeta * zeta).sqrt()).exp())
 }
 
+/// Dynamic Response Index of a half-sine of peak `a_g` g lasting `duration` (the DRI
+/// model x'' + 2 zeta omega x' + omega^2 x = a(t), x the compression, DRI = omega^2
+/// x_max / g), from the closed-form response: the forced solution of a sine with its
+/// transient from rest while the pulse lasts, the damped free vibration after it
+/// (e.g. Harris' Shock and Vibration Handbook, ch. 8, shock response of a damped
+/// oscillator). The maximum is bracketed on a grid of duration / 2000 and refined by
+/// golden-section search to 1e-12 of the duration. 20 g 50 ms: 20.885 (shared/data).
+pub fn dri_half_sine(a_g: f64, duration: f64, omega: f64, zeta: f64) -> f64 {
+    let big = PI / duration;
+    let wd = omega * (1.0 - zeta * zeta).sqrt();
+    let sw = zeta * omega;
+    // Forced part P sin + Q cos of the unit-g pulse.
+    let k = omega * omega - big * big;
+    let c = 2.0 * zeta * omega * big;
+    let den = k * k + c * c;
+    let (p, q) = (a_g * k / den, -a_g * c / den);
+    // Transient from rest: x(0) = 0, x'(0) = 0.
+    let c1 = -q;
+    let c2 = (sw * c1 - p * big) / wd;
+    let during = |t: f64| {
+        let e = (-sw * t).exp();
+        let (s, co) = (wd * t).sin_cos();
+        let x = p * (big * t).sin() + q * (big * t).cos() + e * (c1 * co + c2 * s);
+        let v = p * big * (big * t).cos() - q * big * (big * t).sin()
+            + e * ((-sw * c1 + wd * c2) * co + (-sw * c2 - wd * c1) * s);
+        (x, v)
+    };
+    let (xt, vt) = during(duration);
+    let x = |t: f64| {
+        if t <= duration {
+            during(t).0
+        } else {
+            let s = t - duration;
+            (-sw * s).exp() * (xt * (wd * s).cos() + (vt + sw * xt) / wd * (wd * s).sin())
+        }
+    };
+    // The first maximum lies before the pulse's end plus half a damped period.
+    let end = duration + PI / wd;
+    let n = 2000;
+    let h = end / n as f64;
+    let best = (0..=n)
+        .max_by(|&i, &j| x(i as f64 * h).total_cmp(&x(j as f64 * h)))
+        .unwrap_or(0);
+    let (mut a, mut b) = ((best as f64 - 1.0).max(0.0) * h, (best as f64 + 1.0) * h);
+    let r = (5f64.sqrt() - 1.0) / 2.0;
+    while b - a > 1e-12 * duration {
+        let (u, w) = (b - r * (b - a), a + r * (b - a));
+        if x(u) < x(w) {
+            a = u;
+        } else {
+            b = w;
+        }
+    }
+    omega * omega * x(0.5 * (a + b))
+}
+
 /// Natural frequencies of a fixed-free chain of n equal masses m joined by equal springs k
 /// (wall - k - m - k - m ... - m): omega_j = 2 sqrt(k/m) sin((2j - 1) pi / (2 (2n + 1))),
 /// j = 1..n (e.g. Meirovitch, Fundamentals of Vibrations, 2001, sec. 7.x; the
@@ -205,5 +261,24 @@ mod tests {
         let w = fixed_free_chain_frequencies(2, 1.0, 1.0);
         assert!((w[0] * w[0] - (3.0 - 5f64.sqrt()) / 2.0).abs() < 1e-14);
         assert!((w[1] * w[1] - (3.0 + 5f64.sqrt()) / 2.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn dri_half_sine_gives_the_published_values() {
+        // shared/data/README.md: RK4 at dt = 1 us.
+        for (a, d, want) in [
+            (10.0, 0.1, 13.372),
+            (20.0, 0.05, 20.885),
+            (15.0, 0.2, 17.656),
+        ] {
+            let got = dri_half_sine(a, d, 52.9, 0.224);
+            assert!(
+                (got - want).abs() < 5e-4,
+                "{a} g {d} s: {got} against {want}"
+            );
+        }
+        // A long half-sine tends to the quasi-static response A.
+        let slow = dri_half_sine(10.0, 20.0, 52.9, 0.224);
+        assert!((slow - 10.0).abs() < 1e-2, "{slow}");
     }
 }

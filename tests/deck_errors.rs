@@ -204,6 +204,60 @@ const CASES: &[Case] = &[
         "text after the last field of the card (columns 41-80 must be blank)",
     ),
     (
+        "e190_unknown_pulse_shape",
+        "E190",
+        18,
+        14,
+        "*CURVE",
+        "NPTS",
+        "NPTS = `HALFSIN` is neither a point count nor a pulse shape",
+    ),
+    (
+        "e191_pulse_duration",
+        "E191",
+        20,
+        19,
+        "*CURVE",
+        "DUR",
+        "DUR = 0: the pulse shape HALFSINE needs a duration > 0",
+    ),
+    (
+        "e192_pulse_rise_fall",
+        "E192",
+        20,
+        49,
+        "*CURVE",
+        "FALL",
+        "RISE + FALL = 6 + 6 = 12 is longer than the trapezoid's duration DUR = 10",
+    ),
+    (
+        "e193_pulse_parameter_not_used",
+        "E193",
+        20,
+        39,
+        "*CURVE",
+        "RISE",
+        "RISE = 5 given for the pulse shape HALFSINE, which has no rise time",
+    ),
+    (
+        "e194_pulse_extrapolation",
+        "E194",
+        18,
+        30,
+        "*CURVE",
+        "EXTRAP",
+        "EXTRAP = 1 on the pulse shape HALFSINE: a pulse is zero outside its duration (a ramp and a held step keep their end value)",
+    ),
+    (
+        "e195_filter_on_pulse_shape",
+        "E195",
+        22,
+        10,
+        "*FILTER",
+        "LCID",
+        "*FILTER names curve 5, the closed-form pulse shape HALFSINE: it is exact and has nothing to filter",
+    ),
+    (
         "e201_duplicate_node",
         "E201",
         15,
@@ -967,7 +1021,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 81);
+    assert_eq!(seen, 87);
 }
 
 #[test]

@@ -142,12 +142,14 @@ impl PulseShape {
             return Err(format!("{word}: amplitude and start must be finite"));
         }
         let held_step = kind == PulseKind::Step && duration == f64::INFINITY;
-        if !(duration > 0.0) || (!duration.is_finite() && !held_step) {
+        let positive = duration > 0.0 && (duration.is_finite() || held_step);
+        if !positive {
             return Err(format!(
                 "{word}: duration {duration} must be > 0 and finite"
             ));
         }
-        if !(rise >= 0.0 && fall >= 0.0) || rise + fall > duration * (1.0 + 1e-12) {
+        let times_ok = rise >= 0.0 && fall >= 0.0 && rise + fall <= duration * (1.0 + 1e-12);
+        if !times_ok {
             return Err(format!(
                 "{word}: rise {rise} and fall {fall} must be >= 0 and add up to at most the duration {duration}"
             ));

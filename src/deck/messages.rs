@@ -95,6 +95,36 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "remove it, or check the card layout",
     ),
     (
+        "E190",
+        "unknown pulse shape in NPTS",
+        "write the point count (>= 2) or a pulse shape: HALFSINE, HAVERSINE, TRIANGLE, TRAPEZOID, STEP or RAMP",
+    ),
+    (
+        "E191",
+        "pulse shape without a positive duration",
+        "give DUR > 0 in the curve's abscissa unit; only a STEP may leave DUR blank, to be held for ever",
+    ),
+    (
+        "E192",
+        "pulse rise or fall time out of range",
+        "give a TRIANGLE's RISE from 0 to DUR, or a TRAPEZOID's RISE and FALL >= 0 with RISE + FALL <= DUR",
+    ),
+    (
+        "E193",
+        "rise or fall time given for a shape that has none",
+        "leave RISE and FALL blank: only TRIANGLE takes RISE, only TRAPEZOID takes RISE and FALL",
+    ),
+    (
+        "E194",
+        "linear extrapolation asked of a pulse shape",
+        "leave EXTRAP blank or 0: a pulse is zero outside its duration, and a ramp or a held step keeps its end value",
+    ),
+    (
+        "E195",
+        "*FILTER names a pulse-shape curve",
+        "filter tabulated (measured) curves only: a pulse shape is exact, so remove the *FILTER card",
+    ),
+    (
         "E201",
         "duplicate node id",
         "give every primary and secondary node its own id",
