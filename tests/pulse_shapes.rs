@@ -8,6 +8,9 @@
 #[path = "../examples/pulse_points.rs"]
 mod pulse_points;
 
+mod alloc_counter;
+use alloc_counter::mine;
+
 use hsm::deck::{read_file, read_str};
 use hsm::model::{Curve, PulseKind, PulseShape};
 use std::path::Path;
@@ -281,4 +284,39 @@ fn tabulated_half_sines_against_the_closed_form() {
         e[0], e[1], e[2]
     );
     assert!(e[0] < 5e-5 && e[2] < 1.0 && e[2] > 0.3, "{e:?}");
+}
+
+#[test]
+fn stepping_a_closed_form_pulse_and_asking_its_breakpoints_allocate_nothing() {
+    // The peer chain driven by the closed-form half-sine (every shape through
+    // `TimeFunction::next_breakpoint`).
+    let mut model = hsm::builder::hexapod_chain(8, 1e-5, 2);
+    let c = model.prescribed[0].function.curve;
+    model.curves[c] = Curve::pulse(1, PulseShape::half_sine(-147.1, 0.1, 0.0));
+    let extra = [
+        PulseShape::haversine(1.0, 2.0, 0.5),
+        PulseShape::triangle(1.0, 2.0, 0.5, 0.3),
+        PulseShape::trapezoid(1.0, 2.0, 0.5, 0.3, 0.4),
+        PulseShape::step(1.0, 0.5, None),
+        PulseShape::ramp(1.0, 2.0, 0.5),
+    ];
+    let mut curves: Vec<Curve> = extra.iter().map(|&p| Curve::pulse(9, p)).collect();
+    curves.push(model.curves[c].clone());
+    let f = model.prescribed[0].function;
+    let mut s = hsm::solver::CentralDifference::new(&model, 1e-5);
+    s.step();
+    let before = mine();
+    let mut sum = 0.0;
+    for k in 0..2000 {
+        s.step();
+        let t = k as f64 * 1e-3;
+        for (i, _) in curves.iter().enumerate() {
+            let g = hsm::model::TimeFunction { curve: i, ..f };
+            sum += g.eval(&curves, t) + g.next_breakpoint(&curves, t).unwrap_or(0.0);
+        }
+    }
+    let n = mine() - before;
+    assert_eq!(n, 0, "{n} allocations");
+    assert!(sum.is_finite());
+    assert!(s.time() > 0.02);
 }
