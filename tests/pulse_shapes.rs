@@ -127,6 +127,9 @@ fn tabulated_curves_read_as_before() {
     assert_eq!(c.shape, None);
     assert_eq!(c.x, [0.0, 25.0, 50.0, 75.0, 100.0]);
     assert!((2.0 * c.eval(12.5) - c.eval(25.0)).abs() < 1e-15 && c.eval(25.0) > 0.7);
+    // A word that is no shape, followed by points: the one error, no echo.
+    let (id, line, _, _) = error_of("         5      FIVE\n0., 0., 1., 1., 2., 2., 3., 3.\n4., 4.");
+    assert_eq!((id.as_str(), line), ("E190", 16));
     // A number that is no count is still E102/E113, not a shape error.
     assert_eq!(error_of("         5       1.5\n0., 0.").0, "E102");
     assert_eq!(error_of("         5         1\n0., 0.").0, "E113");

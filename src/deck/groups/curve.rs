@@ -109,16 +109,31 @@ const SHAPES: &str =
 fn pulse(s: &Section, f: &[Field], id: Option<u32>, word: &str, raw: &mut Raw, sink: &mut Sink) {
     const G: &str = "*CURVE";
     let kind = PulseKind::from_word(word);
-    if kind.is_none() {
+    let mut c = RawCurve {
+        id,
+        id_loc: f[0].value_loc(),
+        linear: false,
+        x: Vec::new(),
+        y: Vec::new(),
+        x_locs: Vec::new(),
+        complete: false,
+        shape: None,
+    };
+    let _title = f[3].text(sink);
+    let Some(kind) = kind else {
+        // The cards that follow may be points or parameters: what they mean is unknown,
+        // so they are not read (no echo of this one mistake).
         sink.error(
             "E190",
             &f[1].value_loc(),
             format!("NPTS = `{word}` is neither a point count nor a pulse shape"),
             SHAPES,
         );
-    }
-    let mut ok = kind.is_some();
-    let shape_name = kind.map_or("the shape", |k| k.word());
+        raw.curves.push(c);
+        return;
+    };
+    let mut ok = true;
+    let shape_name = kind.word();
     match f[2].int(sink) {
         V::Blank | V::Val(0) => {}
         V::Val(1) => {
@@ -143,17 +158,6 @@ fn pulse(s: &Section, f: &[Field], id: Option<u32>, word: &str, raw: &mut Raw, s
         }
         V::Bad => ok = false,
     }
-    let _title = f[3].text(sink);
-    let mut c = RawCurve {
-        id,
-        id_loc: f[0].value_loc(),
-        linear: false,
-        x: Vec::new(),
-        y: Vec::new(),
-        x_locs: Vec::new(),
-        complete: false,
-        shape: None,
-    };
     let Some(card) = s.cards.get(1) else {
         missing_second_card(
             &s.cards[0],
@@ -182,8 +186,8 @@ fn pulse(s: &Section, f: &[Field], id: Option<u32>, word: &str, raw: &mut Raw, s
     let start = opt_real(&p[2], 0.0, sink);
     let rise = blank_real(&p[3], sink);
     let fall = blank_real(&p[4], sink);
-    let (Some(kind), Some(amplitude), Some(duration), Some(start), Some(rise), Some(fall)) =
-        (kind, amplitude, duration, start, rise, fall)
+    let (Some(amplitude), Some(duration), Some(start), Some(rise), Some(fall)) =
+        (amplitude, duration, start, rise, fall)
     else {
         raw.curves.push(c);
         return;
