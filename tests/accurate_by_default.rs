@@ -66,6 +66,11 @@ fn dri_with_dt_blank_and_no_output_bound_within_a_thousandth() {
         ("dri_halfsine_10g_100ms.hsm", 13.372),
         ("dri_halfsine_20g_50ms.hsm", 20.885),
         ("dri_halfsine_15g_200ms.hsm", 17.656),
+        // The closed-form half-sine of *CURVE (its exact DRI, analytic::dri_half_sine).
+        (
+            "dri_halfsine_20g_50ms_exact.hsm",
+            hsm::analytic::dri_half_sine(20.0, 0.05, 52.9, 0.224),
+        ),
     ] {
         let mut model = deck(name);
         model.solution.dt = None;

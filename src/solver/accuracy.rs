@@ -129,6 +129,19 @@ pub fn accuracy_step(tolerance: f64, rate: f64) -> f64 {
 pub fn landing_instants(f: &TimeFunction, curves: &[Curve], end: f64) -> Vec<f64> {
     const KINK: f64 = 1e-3;
     let c = &curves[f.curve];
+    if c.shape.is_some() {
+        // A closed-form pulse: its start, corners and end, every one a kink or jump.
+        let mut out = Vec::new();
+        let mut t = 0.0;
+        while let Some(b) = f.next_breakpoint(curves, t) {
+            if b >= end {
+                break;
+            }
+            out.push(b);
+            t = b;
+        }
+        return out;
+    }
     let n = c.x.len();
     let peak = c.y.iter().fold(0.0f64, |m, y| m.max(y.abs()));
     let slope = |i: usize| (c.y[i + 1] - c.y[i]) / (c.x[i + 1] - c.x[i]);
@@ -170,7 +183,7 @@ mod tests {
     }
 
     #[test]
-    fn a_coarse_pulse_lands_on_its_corners_and_a_fine_one_on_its_ends_only() {
+    fn a_coarse_table_lands_on_its_corners_a_fine_one_nowhere_a_shape_on_its_ends() {
         let f = TimeFunction {
             curve: 0,
             value_scale: 1.0,
@@ -184,12 +197,7 @@ mod tests {
                 .iter()
                 .map(|x| (std::f64::consts::PI * x / 50.0).sin())
                 .collect();
-            Curve {
-                id: 1,
-                x,
-                y,
-                extrapolation: Extrapolation::Hold,
-            }
+            Curve::tabulated(1, x, y, Extrapolation::Hold)
         };
         let coarse = landing_instants(&f, &[half_sine(5)], 1.0);
         let want = [0.0025, 0.0150, 0.0275, 0.040];
@@ -203,5 +211,18 @@ mod tests {
         assert!(fine.is_empty(), "{:?}", &fine[..fine.len().min(5)]);
         // The end of the run cuts the list.
         assert!(landing_instants(&f, &[half_sine(5)], 0.02).len() == 2);
+        // A closed-form half-sine of 50 ms from curve abscissa 20 ms: its start and end,
+        // at 10 and 60 ms of model time (its 101-point sampling plays no part).
+        let shape = crate::model::PulseShape {
+            kind: crate::model::PulseKind::HalfSine,
+            amplitude: 1.0,
+            start: 20.0,
+            duration: 50.0,
+            rise: 0.0,
+            fall: 0.0,
+        };
+        let exact = landing_instants(&f, &[Curve::pulse(1, shape)], 1.0);
+        assert_eq!(exact.len(), 2, "{exact:?}");
+        assert!((exact[0] - 0.010).abs() < 1e-15 && (exact[1] - 0.060).abs() < 1e-15);
     }
 }
