@@ -10,4 +10,4 @@ mod split;
 pub use fields::{Field, V};
 pub use keywords::{KEYWORDS, group_name};
 pub use lines::{Card, Section, sections};
-pub use split::{Spec, int, real, split, text};
+pub use split::{Kind, Spec, int, real, split, text};

@@ -46,6 +46,9 @@ pub(super) struct Context<'a> {
     /// The CSV output interval (model time units), the criteria's sampling interval.
     pub output_interval: Option<f64>,
     pub sections: &'a [CrossSection],
+    /// The ids of every *CROSS SECTION written in the deck, built or not (one that
+    /// failed to build has its errors already: a criterion naming it gets no E292).
+    pub written_sections: Vec<u32>,
 }
 
 pub(super) fn build(raw: &Raw, refs: &Refs, cx: &Context, sink: &mut Sink) -> CriteriaRequests {
@@ -243,6 +246,7 @@ fn request(
         CriterionName::Nij => {
             let s = match cx.sections.iter().position(|x| Some(x.id) == r.item) {
                 Some(s) => Some(s),
+                None if r.item.is_some_and(|i| cx.written_sections.contains(&i)) => None,
                 None => {
                     sink.error(
                         "E292",

@@ -135,6 +135,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
                 .as_ref()
                 .and_then(|c| c.output.or(c.end_time.map(|e| e / 1000.0))),
             sections: &sections,
+            written_sections: raw.cross_sections.iter().filter_map(|c| c.id).collect(),
         },
         sink,
     );
@@ -292,6 +293,9 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     let constrained =
         |b: usize, dof: usize| raw.primaries[b].fixed[dof] || taken.contains_key(&(b, dof));
     for (b, p) in raw.primaries.iter().enumerate() {
+        // A node whose id could not be read is named by its line, never as "node 0".
+        let name =
+            p.id.map_or_else(|| format!("on line {}", p.id_loc.line), |i| i.to_string());
         let trans_free = (0..3).any(|d| !constrained(b, d));
         let rot_free = (3..6).any(|d| !constrained(b, d));
         if let Some(m) = p.mass
@@ -301,8 +305,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
                 "E208",
                 &p.mass_loc,
                 format!(
-                    "node {} has mass {m}{}",
-                    p.id.unwrap_or(0),
+                    "node {name} has mass {m}{}",
                     if m < 0.0 {
                         ""
                     } else {
@@ -320,12 +323,13 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             && rot_free
             && i.cholesky().is_none()
         {
-            sink.error("E209", &p.inertia_loc, format!("node {} has an inertia tensor that is not positive definite, and free rotations", p.id.unwrap_or(0)), "a symmetric positive definite tensor (0 only when RX, RY and RZ are all fixed or prescribed)");
+            sink.error("E209", &p.inertia_loc, format!("node {name} has an inertia tensor that is not positive definite, and free rotations"), "a symmetric positive definite tensor (0 only when RX, RY and RZ are all fixed or prescribed)");
         }
     }
 
     for (i, c) in raw.curves.iter().enumerate() {
-        if !refs.used[i] {
+        // A curve whose id could not be read cannot be used: its E102 says so already.
+        if !refs.used[i] && c.id.is_some() {
             sink.warn(
                 "W302",
                 &c.id_loc,
@@ -335,6 +339,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         }
     }
 
+    refs.finish(sink);
     if !sink.errors.is_empty() {
         return None;
     }

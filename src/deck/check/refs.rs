@@ -6,7 +6,17 @@ use super::super::diagnostic::{Loc, Sink};
 use super::super::groups::{Raw, RawFunction};
 use super::define;
 use crate::model::{NodeRef, TimeFunction, Vec3};
+use std::cell::RefCell;
 use std::collections::HashMap;
+
+/// The references to one node id no card defines: the error raised at the first (its
+/// index in the sink) and the lines of the others, named in that one error by
+/// `Refs::finish` rather than each given an error of its own.
+#[derive(Default)]
+struct Undefined {
+    error: usize,
+    lines: Vec<usize>,
+}
 
 pub(super) struct Refs {
     nodes: HashMap<u32, (NodeRef, usize)>,
@@ -20,6 +30,8 @@ pub(super) struct Refs {
     pub used: Vec<bool>,
     /// Standard gravity in deck units, folded into time functions given in g.
     g_unit: f64,
+    /// Node ids referred to but not defined (one error each, see `Undefined`).
+    undefined: RefCell<HashMap<u32, Undefined>>,
 }
 
 impl Refs {
@@ -27,6 +39,7 @@ impl Refs {
     /// nodes (E205, E218) and checks curve abscissae (E210).
     pub fn new(raw: &Raw, sink: &mut Sink) -> Refs {
         let mut nodes = HashMap::new();
+        let mut undefined: HashMap<u32, Undefined> = HashMap::new();
         for (i, p) in raw.primaries.iter().enumerate() {
             let n = NodeRef::Primary(i);
             define(&mut nodes, p.id, &p.id_loc, n, "E201", "node", sink);
@@ -52,13 +65,25 @@ impl Refs {
                         None
                     }
                     None => {
-                        let id = s.id.map(|x| x.to_string()).unwrap_or("?".into());
-                        sink.error(
-                            "E218",
-                            &s.parent_loc,
-                            format!("secondary node {id} sits on primary node {pid}, which is not defined"),
-                            "the id of a *PRIMARY NODE",
-                        );
+                        if let Some(u) = undefined.get_mut(&pid) {
+                            u.lines.push(s.parent_loc.line);
+                        } else {
+                            let id = s.id.map(|x| x.to_string()).unwrap_or("?".into());
+                            sink.error(
+                                "E218",
+                                &s.parent_loc,
+                                format!("secondary node {id} sits on primary node {pid}, which is not defined"),
+                                "the id of a *PRIMARY NODE",
+                            );
+                            let error = sink.errors.len() - 1;
+                            undefined.insert(
+                                pid,
+                                Undefined {
+                                    error,
+                                    lines: Vec::new(),
+                                },
+                            );
+                        }
                         None
                     }
                 },
@@ -100,6 +125,29 @@ impl Refs {
                 .control
                 .as_ref()
                 .map_or(crate::model::Solution::G_UNIT, |c| c.g_unit),
+            undefined: RefCell::new(undefined),
+        }
+    }
+
+    /// Names in the error of each undefined node id the other lines that refer to it.
+    pub fn finish(&self, sink: &mut Sink) {
+        for (id, u) in self.undefined.borrow().iter() {
+            if u.lines.is_empty() {
+                continue;
+            }
+            let mut lines: Vec<String> = u.lines.iter().take(8).map(|l| l.to_string()).collect();
+            if u.lines.len() > 8 {
+                lines.push("...".into());
+            }
+            let n = u.lines.len();
+            let more = format!(
+                "; node {id} is named on {n} more {} ({}), not reported again",
+                if n == 1 { "line" } else { "lines" },
+                lines.join(", ")
+            );
+            if let Some(d) = sink.errors.get_mut(u.error) {
+                d.message.push_str(&more);
+            }
         }
     }
 
@@ -109,12 +157,25 @@ impl Refs {
         match self.nodes.get(&id) {
             Some(n) => Some(n.0),
             None => {
-                sink.error(
-                    "E204",
-                    loc,
-                    format!("node {id} is not defined"),
-                    "the id of a *PRIMARY NODE or *SECONDARY NODE",
-                );
+                let mut undefined = self.undefined.borrow_mut();
+                if let Some(u) = undefined.get_mut(&id) {
+                    u.lines.push(loc.line);
+                } else {
+                    sink.error(
+                        "E204",
+                        loc,
+                        format!("node {id} is not defined"),
+                        "the id of a *PRIMARY NODE or *SECONDARY NODE",
+                    );
+                    let error = sink.errors.len() - 1;
+                    undefined.insert(
+                        id,
+                        Undefined {
+                            error,
+                            lines: Vec::new(),
+                        },
+                    );
+                }
                 None
             }
         }

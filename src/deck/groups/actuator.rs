@@ -1,12 +1,13 @@
 //! *ACTUATOR: two cards per actuated leg: ID N1 N2 L0 and the stroke's curve
 //! LCID SF TSF TSTART, then the penalty K C.
 
-use super::super::card::{Section, split};
+use super::super::card::{Card, Section, split};
 use super::super::diagnostic::{Loc, Sink};
 use super::ends::{RawEnds, ends};
 use super::fields::*;
 use super::layouts::*;
 use super::muscle::active as time_function;
+use super::records::records;
 use super::*;
 
 #[derive(Debug, Clone)]
@@ -30,7 +31,9 @@ pub(super) fn actuator(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    let layout = |_: &Card, k: usize| if k == 0 { ACTUATOR1 } else { ACTUATOR2 };
+    for rec in records(&s.cards, 2, layout, G, "actuator", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, ACTUATOR1, false, sink);
         let ends = ends(&f, "actuator", sink);
         let free_length = free_length(&f[3], sink);
@@ -48,8 +51,9 @@ pub(super) fn actuator(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "actuator {} has no card K C (the group ends here)",
-                    a.ends.name()
+                    "actuator {} has no card K C {}",
+                    a.ends.name(),
+                    rec.short_reason("actuator")
                 ),
                 "a second card K C after every actuator card",
                 sink,

@@ -1,11 +1,12 @@
 //! *BEAM: two cards per beam, the ends and section orientation, then the section.
 
-use super::super::card::{Section, split};
+use super::super::card::{Card, Section, split};
 use super::super::diagnostic::{Loc, Sink};
 use super::ends::{RawEnds, ends};
 use super::fields::*;
 use super::layouts::*;
 use super::nodes::coords;
+use super::records::records;
 use super::*;
 use crate::model::{BeamSection, Vec3};
 
@@ -38,7 +39,9 @@ pub(super) fn beam(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    let layout = |_: &Card, k: usize| if k == 0 { BEAM1 } else { BEAM2 };
+    for rec in records(&s.cards, 2, layout, G, "beam", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, BEAM1, false, sink);
         let ends = ends(&f, "beam", sink);
         let nref = opt_id(&f[3], sink);
@@ -89,8 +92,9 @@ pub(super) fn beam(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "beam {} has no section card (the group ends here)",
-                    b.ends.name()
+                    "beam {} has no section card {}",
+                    b.ends.name(),
+                    rec.short_reason("beam")
                 ),
                 "a second card E G A IY IZ J ASY ASZ after every beam card",
                 sink,

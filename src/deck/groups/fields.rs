@@ -151,7 +151,8 @@ pub(super) fn no_cards(s: &Section, group: &'static str, what: &str, sink: &mut 
     );
 }
 
-/// E114: the first card of a two-card record has no second card before the group ends.
+/// E114: a record of a multi-card group has fewer cards than it needs (the group ends,
+/// or the next card reads as the next record's first card).
 pub(super) fn missing_second_card(
     c: &Card,
     group: &'static str,

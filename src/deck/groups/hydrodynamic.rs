@@ -2,10 +2,11 @@
 //! V0), then the boundary: eight nodes of a hexahedron (SHAPE 1) or the two plate
 //! centres, area and plate normal of a cylinder (SHAPE 2).
 
-use super::super::card::{Field, Section, V, split};
+use super::super::card::{Card, Field, Section, V, split};
 use super::super::diagnostic::{Loc, Sink};
 use super::fields::*;
 use super::layouts::*;
+use super::records::records;
 use super::*;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -98,6 +99,16 @@ fn boundary(
     })
 }
 
+/// The SHAPE of an element card, read without diagnostics (to choose the layout its
+/// boundary card is tried with).
+fn quiet_shape(card: &Card) -> Option<i64> {
+    let mut quiet = Sink::new("");
+    match split(card, "", HYDRO1, false, &mut quiet)[1].int(&mut quiet) {
+        V::Val(v) => Some(v),
+        _ => None,
+    }
+}
+
 pub(super) fn hydrodynamic(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     const G: &str = "*HYDRODYNAMIC";
     if s.cards.is_empty() {
@@ -109,7 +120,14 @@ pub(super) fn hydrodynamic(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    // The boundary card's layout follows the SHAPE of the element card.
+    let layout = |first: &Card, k: usize| match k {
+        0 => HYDRO1,
+        _ if quiet_shape(first) == Some(2) => HYDRO_CYL,
+        _ => HYDRO_HEX,
+    };
+    for rec in records(&s.cards, 2, layout, G, "hydrodynamic element", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, HYDRO1, false, sink);
         let id = req_id(&f[0], "the hydrodynamic element id, an integer >= 1", sink);
         let shape = req_code(&f[1], &[1, 2], "1 hexahedron, 2 cylinder", sink);
@@ -157,8 +175,9 @@ pub(super) fn hydrodynamic(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "hydrodynamic {} has no boundary card (the group ends here)",
-                    id.map(|i| i.to_string()).unwrap_or("?".into())
+                    "hydrodynamic {} has no boundary card {}",
+                    id.map(|i| i.to_string()).unwrap_or("?".into()),
+                    rec.short_reason("element")
                 ),
                 "a second card N1 ... N8 (SHAPE 1) or N1 N2 AREA NX NY NZ (SHAPE 2)",
                 sink,

@@ -1,10 +1,11 @@
 //! *JOINT: two cards per joint: ID N1 N2 TYPE CID, then the penalties KT KR CT CR.
 
-use super::super::card::{Section, split};
+use super::super::card::{Card, Section, split};
 use super::super::diagnostic::{Loc, Sink};
 use super::ends::{RawEnds, ends};
 use super::fields::*;
 use super::layouts::*;
+use super::records::records;
 use super::*;
 use crate::model::JointKind;
 
@@ -31,7 +32,9 @@ pub(super) fn joint(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    let layout = |_: &Card, k: usize| if k == 0 { JOINT1 } else { JOINT2 };
+    for rec in records(&s.cards, 2, layout, G, "joint", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, JOINT1, false, sink);
         let ends = ends(&f, "joint", sink);
         let kind = req_code(&f[3], &[1, 2, 3, 4, 5], TYPES, sink).map(|c| match c {
@@ -54,8 +57,9 @@ pub(super) fn joint(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "joint {} has no card KT KR CT CR (the group ends here)",
-                    j.ends.name()
+                    "joint {} has no card KT KR CT CR {}",
+                    j.ends.name(),
+                    rec.short_reason("joint")
                 ),
                 "a second card KT KR CT CR after every joint card",
                 sink,

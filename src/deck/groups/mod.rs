@@ -18,6 +18,7 @@ mod layouts;
 mod motion;
 mod muscle;
 mod nodes;
+mod records;
 mod requests;
 mod solid3;
 mod solution_mode;

@@ -1,11 +1,12 @@
 //! *MUSCLE: two cards per muscle, the ends and active-state tension, then the
 //! elements of Enderle's linear muscle.
 
-use super::super::card::{Field, Section, split};
+use super::super::card::{Card, Field, Section, split};
 use super::super::diagnostic::{Loc, Sink};
 use super::ends::{RawEnds, ends};
 use super::fields::*;
 use super::layouts::*;
+use super::records::records;
 use super::*;
 
 #[derive(Debug, Clone)]
@@ -54,7 +55,9 @@ pub(super) fn muscle(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    let layout = |_: &Card, k: usize| if k == 0 { MUSCLE1 } else { MUSCLE2 };
+    for rec in records(&s.cards, 2, layout, G, "muscle", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, MUSCLE1, false, sink);
         let ends = ends(&f, "muscle", sink);
         let free_length = free_length(&f[3], sink);
@@ -74,8 +77,9 @@ pub(super) fn muscle(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "muscle {} has no card KSE KLT B1 B2 (the group ends here)",
-                    m.ends.name()
+                    "muscle {} has no card KSE KLT B1 B2 {}",
+                    m.ends.name(),
+                    rec.short_reason("muscle")
                 ),
                 "a second card KSE KLT B1 B2 after every muscle card",
                 sink,

@@ -1,9 +1,10 @@
 //! *PRIMARY NODE and *SECONDARY NODE.
 
-use super::super::card::{Field, Section, split};
+use super::super::card::{Card, Field, Section, split};
 use super::super::diagnostic::Sink;
 use super::fields::*;
 use super::layouts::*;
+use super::records::records;
 use super::*;
 use crate::model::{Mat3, Vec3};
 
@@ -44,7 +45,9 @@ pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    let layout = |_: &Card, k: usize| if k == 0 { PRIMARY1 } else { PRIMARY2 };
+    for rec in records(&s.cards, 2, layout, G, "node", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, PRIMARY1, false, sink);
         let id = req_id(&f[0], "the node id, an integer >= 1", sink);
         let position = coords(&f[1..4], sink);
@@ -66,8 +69,9 @@ pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "primary node {} has no inertia card (the group ends here)",
-                    id.map(|i| i.to_string()).unwrap_or("?".into())
+                    "primary node {} has no inertia card {}",
+                    id.map(|i| i.to_string()).unwrap_or("?".into()),
+                    rec.short_reason("node")
                 ),
                 "a second card IXX IYY IZZ IXY IYZ IZX after every node card",
                 sink,

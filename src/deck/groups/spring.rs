@@ -1,9 +1,10 @@
 //! *SPRING: two cards per spring.
 
-use super::super::card::{Section, split};
+use super::super::card::{Card, Section, split};
 use super::super::diagnostic::Sink;
 use super::fields::*;
 use super::layouts::*;
+use super::records::records;
 use super::*;
 
 pub(super) fn spring(s: &Section, raw: &mut Raw, sink: &mut Sink) {
@@ -16,7 +17,9 @@ pub(super) fn spring(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    let layout = |_: &Card, k: usize| if k == 0 { SPRING1 } else { SPRING2 };
+    for rec in records(&s.cards, 2, layout, G, "spring", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, SPRING1, false, sink);
         let id = req_id(&f[0], "the spring id, an integer >= 1", sink);
         let n1 = req_id(&f[1], "the id of the first node", sink);
@@ -63,8 +66,9 @@ pub(super) fn spring(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "spring {} has no law card (the group ends here)",
-                    id.map(|i| i.to_string()).unwrap_or("?".into())
+                    "spring {} has no law card {}",
+                    id.map(|i| i.to_string()).unwrap_or("?".into()),
+                    rec.short_reason("spring")
                 ),
                 "a second card K LCID SCALE C after every spring card",
                 sink,

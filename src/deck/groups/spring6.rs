@@ -6,6 +6,7 @@ use super::super::diagnostic::{Loc, Sink};
 use super::ends::{RawEnds, ends};
 use super::fields::*;
 use super::layouts::*;
+use super::records::records;
 use super::*;
 use nalgebra::Matrix6;
 
@@ -34,7 +35,13 @@ pub(super) fn spring6(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for group in s.cards.chunks(CARDS) {
+    let layout = |_: &Card, k: usize| match k {
+        0 => ENDS_FRAME,
+        1..=3 => K_CARDS[k - 1],
+        _ => C_CARDS[(k - 4).min(2)],
+    };
+    for rec in records(&s.cards, CARDS, layout, G, "coupled spring", sink) {
+        let group = rec.cards;
         let f = split(&group[0], G, ENDS_FRAME, false, sink);
         let ends = ends(&f, "coupled spring", sink);
         let frame = opt_id(&f[3], sink).flatten();
@@ -50,9 +57,10 @@ pub(super) fn spring6(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 group.last().unwrap_or(&group[0]),
                 G,
                 format!(
-                    "coupled spring {} has {} of its {CARDS} cards (the group ends here)",
+                    "coupled spring {} has {} of its {CARDS} cards {}",
                     sp.ends.name(),
-                    group.len()
+                    group.len(),
+                    rec.short_reason("coupled spring")
                 ),
                 "after ID N1 N2 CID: K11..K23, K24..K44, K45..K66, then C11..C23, C24..C44, C45..C66 (write 0. on a card of zeros)",
                 sink,

@@ -1,0 +1,200 @@
+//! The deck traps a new user fell into (issue 13), one test (or a few) per trap, each
+//! named after it: a card left out of a multi-card group, causes reported with their
+//! echoes, *CONTROL card 3 without card 2.
+
+use hsm::deck::{Diagnostic, read_str};
+use std::path::Path;
+
+fn deck(name: &str) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("decks")
+        .join(name);
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The errors of a deck text (empty when it reads).
+fn errors(text: &str) -> Vec<Diagnostic> {
+    match read_str(text, "deck.hsm") {
+        Ok(_) => Vec::new(),
+        Err(e) => e.errors,
+    }
+}
+
+/// The deck without its 1-based line `line`.
+fn without_line(text: &str, line: usize) -> String {
+    text.lines()
+        .enumerate()
+        .filter(|(i, _)| i + 1 != line)
+        .map(|(_, l)| format!("{l}\n"))
+        .collect()
+}
+
+/// The deck with its 1-based line `line` replaced by `card`.
+fn with_line(text: &str, line: usize, card: &str) -> String {
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| format!("{}\n", if i + 1 == line { card } else { l }))
+        .collect()
+}
+
+fn line_of(text: &str, card: &str) -> usize {
+    text.lines()
+        .position(|l| l == card)
+        .unwrap_or_else(|| panic!("no card `{card}`"))
+        + 1
+}
+
+fn summary(errors: &[Diagnostic]) -> String {
+    errors
+        .iter()
+        .map(|d| format!("{}:{} {} {}", d.line, d.column, d.id, d.message))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+// ---- Trap 1: one card left out or malformed costs one error, not the group ----------
+
+#[test]
+fn trap_inertia_card_left_out_is_one_error() {
+    // The new user's deck: node 2's inertia card of the peer chain left out. Read in
+    // pairs, this gave 69 errors, beginning with "integer field holds the real number
+    // `0.0002`" and several about a "node 0".
+    let text = deck("chain_n8.hsm");
+    let node2 = line_of(&text, "2, 0., 0., 0.02, 0.2, ");
+    let errs = errors(&without_line(&text, node2 + 1));
+    assert_eq!(errs.len(), 1, "{}", summary(&errs));
+    let e = &errs[0];
+    assert_eq!(
+        (e.id, e.line, e.group.as_str()),
+        ("E114", node2, "*PRIMARY NODE")
+    );
+    assert_eq!(
+        e.message,
+        format!(
+            "primary node 2 has no inertia card (the card on line {} reads as the first card of the next node)",
+            node2 + 1
+        )
+    );
+}
+
+#[test]
+fn trap_node_card_left_out_is_one_error_and_its_references_one_more() {
+    // Node 2's node card left out: its inertia card is reported as a card without its
+    // node, and the secondary nodes on node 2 (now not in the deck) in one error.
+    let text = deck("chain_n8.hsm");
+    let node2 = line_of(&text, "2, 0., 0., 0.02, 0.2, ");
+    let errs = errors(&without_line(&text, node2));
+    assert_eq!(errs.len(), 2, "{}", summary(&errs));
+    assert_eq!(errs[0].id, "E114");
+    assert_eq!(
+        errs[0].message,
+        "this card reads as card 2 of a node (IXX IYY IZZ IXY IYZ IZX), but no card ID X Y Z MASS FIXED comes before it"
+    );
+    assert_eq!(errs[1].id, "E218");
+    assert!(
+        errs[1]
+            .message
+            .starts_with("secondary node 1006 sits on primary node 2, which is not defined; node 2 is named on 5 more lines"),
+        "{}",
+        errs[1].message
+    );
+}
+
+#[test]
+fn trap_malformed_inertia_card_is_one_error() {
+    let text = deck("chain_n8.hsm");
+    let node2 = line_of(&text, "2, 0., 0., 0.02, 0.2, ");
+    let errs = errors(&with_line(
+        &text,
+        node2 + 1,
+        "0.0002, 0.0002x, 0.0003, 0., 0., 0.",
+    ));
+    assert_eq!(errs.len(), 1, "{}", summary(&errs));
+    assert_eq!((errs[0].id, errs[0].line), ("E101", node2 + 1));
+}
+
+#[test]
+fn trap_unreadable_node_id_is_never_node_0() {
+    // A node id that cannot be read: the E102, and no message about a "node 0".
+    let text = deck("dri_step.hsm");
+    let node1 = text
+        .lines()
+        .position(|l| l.starts_with("         1        0."))
+        .expect("node 1")
+        + 1;
+    let card = text
+        .lines()
+        .nth(node1 - 1)
+        .unwrap()
+        .replacen("         1", "        1.", 1);
+    let errs = errors(&with_line(&text, node1, &card));
+    assert!(!errs.is_empty());
+    assert_eq!(errs[0].id, "E102", "{}", summary(&errs));
+    assert!(
+        errs.iter().all(|d| !d.message.contains("node 0")),
+        "{}",
+        summary(&errs)
+    );
+}
+
+/// The groups whose records are several cards.
+const MULTI_CARD: &[&str] = &[
+    "*PRIMARY NODE",
+    "*SPRING",
+    "*BEAM",
+    "*SPRING6",
+    "*MUSCLE",
+    "*HYDRODYNAMIC",
+    "*JOINT",
+    "*ACTUATOR",
+];
+
+#[test]
+fn trap_any_one_card_left_out_of_any_multi_card_group_of_any_shipped_deck() {
+    // Every data card of every multi-card group of every shipped deck, left out in
+    // turn: a continuation card gives exactly its E114; a first card gives its E114 and
+    // at most one more error (the references to the record now missing, together).
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("decks");
+    let mut names: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .filter_map(|e| e.ok())
+        .map(|e| e.file_name().to_string_lossy().into_owned())
+        .filter(|n| n.ends_with(".hsm"))
+        .collect();
+    names.sort();
+    let mut tried = 0;
+    for name in &names {
+        let text = deck(name);
+        let mut group = "";
+        for (i, l) in text.lines().enumerate() {
+            if l.starts_with('*') {
+                group = MULTI_CARD
+                    .iter()
+                    .find(|g| l.trim().eq_ignore_ascii_case(g))
+                    .copied()
+                    .unwrap_or("");
+                continue;
+            }
+            if group.is_empty() || l.trim().is_empty() || l.starts_with('$') {
+                continue;
+            }
+            tried += 1;
+            let errs = errors(&without_line(&text, i + 1));
+            let what = format!("{name} without line {}:\n{}", i + 1, summary(&errs));
+            assert!(!errs.is_empty(), "{what}");
+            assert_eq!(errs[0].id, "E114", "{what}");
+            assert_eq!(errs[0].group, group, "{what}");
+            if errs[0].message.contains(" has ") {
+                assert_eq!(errs.len(), 1, "{what}");
+            } else {
+                assert!(errs.len() <= 2, "{what}");
+            }
+            assert!(
+                errs.iter()
+                    .all(|d| !d.message.contains("node 0") && !d.message.contains(" ? ")),
+                "{what}"
+            );
+        }
+    }
+    assert!(tried > 500, "only {tried} cards tried");
+}
