@@ -246,7 +246,7 @@ const CASES: &[Case] = &[
         10,
         "*PRESCRIBED MOTION",
         "NODE",
-        "node 3 is a secondary node; a primary node is required here",
+        "node 3 is a secondary node (it sits on primary node 2); a primary node is required here",
     ),
     (
         "e206_self_spring",

@@ -198,3 +198,71 @@ fn trap_any_one_card_left_out_of_any_multi_card_group_of_any_shipped_deck() {
     }
     assert!(tried > 500, "only {tried} cards tried");
 }
+
+// ---- Trap 2: the cause, not its echoes ----------------------------------------------
+
+/// The DRI step deck with a seat of mass 0 and inertia 0 (allowed: its translations
+/// are fixed or prescribed and its rotations fixed).
+fn massless_seat() -> String {
+    let text = deck("dri_step.hsm");
+    let seat = "         1        0.        0.        0.        1.    110111\n        1.        1.        1.";
+    assert!(text.contains(seat));
+    let t = text.replace(
+        seat,
+        "         1        0.        0.        0.        0.    110111\n        0.",
+    );
+    assert!(errors(&t).is_empty(), "{}", summary(&errors(&t)));
+    t
+}
+
+const SEAT_MOTION: &str = "         1         3         1         1       10.";
+
+#[test]
+fn trap_bad_dof_field_is_reported_without_an_e208_before_it() {
+    let t = massless_seat().replace(
+        SEAT_MOTION,
+        "         1         7         1         1       10.",
+    );
+    let errs = errors(&t);
+    assert_eq!(errs.len(), 1, "{}", summary(&errs));
+    assert_eq!(
+        (errs[0].id, errs[0].field.as_str(), errs[0].message.as_str()),
+        ("E113", "DOF", "DOF = 7 is not allowed")
+    );
+}
+
+#[test]
+fn trap_five_digit_fixed_code_is_e119_alone() {
+    let t = massless_seat().replace(
+        "0.        0.        0.    110111",
+        "0.        0.        0.     11011",
+    );
+    let errs = errors(&t);
+    assert_eq!(errs.len(), 1, "{}", summary(&errs));
+    assert_eq!(errs[0].id, "E119");
+    assert_eq!(
+        errs[0].message,
+        "fixed-DOF code `11011` is not six digits 0 or 1"
+    );
+}
+
+#[test]
+fn trap_prescribed_motion_on_a_secondary_node_is_e205_naming_its_primary() {
+    let t = massless_seat()
+        .replacen(
+            "*SPRING\n",
+            "*SECONDARY NODE\n        11         1        0.        0.        0.\n*SPRING\n",
+            1,
+        )
+        .replace(
+            SEAT_MOTION,
+            "        11         3         1         1       10.",
+        );
+    let errs = errors(&t);
+    assert_eq!(errs.len(), 1, "{}", summary(&errs));
+    assert_eq!(errs[0].id, "E205");
+    assert_eq!(
+        errs[0].message,
+        "node 11 is a secondary node (it sits on primary node 1); a primary node is required here"
+    );
+}

@@ -143,6 +143,24 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     // Prescribed motion.
     let mut prescribed: Vec<PrescribedMotion> = Vec::new();
     let mut taken: HashMap<(usize, usize), usize> = HashMap::new();
+    // What the motion cards meant to constrain, for the mass and inertia checks: the
+    // DOFs named by a card that failed (on a secondary node, a curve missing) count as
+    // constrained, and a body named by a card whose DOF is unreadable is not checked,
+    // so that the card's own error is the one reported, not an E208 echoing it.
+    let mut meant: std::collections::HashSet<(usize, usize)> = Default::default();
+    let mut unsure: std::collections::HashSet<usize> = Default::default();
+    for m in &raw.motions {
+        if let Some(b) = m.node.and_then(|id| refs.body_of_id(id)) {
+            match m.dof {
+                Some(d) => {
+                    meant.insert((b, d));
+                }
+                None => {
+                    unsure.insert(b);
+                }
+            }
+        }
+    }
     for m in &raw.motions {
         let body = refs.primary(m.node, &m.node_loc, sink);
         let function = refs.function(&m.function, sink);
@@ -290,9 +308,15 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     }
 
     // Mass and inertia, now that constraints are known.
-    let constrained =
-        |b: usize, dof: usize| raw.primaries[b].fixed[dof] || taken.contains_key(&(b, dof));
+    let constrained = |b: usize, dof: usize| {
+        raw.primaries[b].fixed[dof] || taken.contains_key(&(b, dof)) || meant.contains(&(b, dof))
+    };
     for (b, p) in raw.primaries.iter().enumerate() {
+        // Constraints not known (FIXED unreadable, a motion's DOF unreadable): the
+        // error already given is the cause; E208 and E209 would only echo it.
+        if !p.fixed_read || unsure.contains(&b) {
+            continue;
+        }
         // A node whose id could not be read is named by its line, never as "node 0".
         let name =
             p.id.map_or_else(|| format!("on line {}", p.id_loc.line), |i| i.to_string());

@@ -181,16 +181,21 @@ impl Refs {
         }
     }
 
-    /// A node id that must be a primary node (E205 for a secondary node).
+    /// A node id that must be a primary node (E205 for a secondary node, naming the
+    /// primary node it sits on).
     pub fn primary(&self, id: Option<u32>, loc: &Loc, sink: &mut Sink) -> Option<usize> {
         match self.node(id, loc, sink)? {
             NodeRef::Primary(b) => Some(b),
-            NodeRef::Secondary(_) => {
+            NodeRef::Secondary(s) => {
+                let on = match self.secondary_body[s] {
+                    Some(b) => format!(" (it sits on primary node {})", self.primary_id(b)),
+                    None => String::new(),
+                };
                 sink.error(
                     "E205",
                     loc,
                     format!(
-                        "node {} is a secondary node; a primary node is required here",
+                        "node {} is a secondary node{on}; a primary node is required here",
                         id.unwrap_or(0)
                     ),
                     "the id of a *PRIMARY NODE",
@@ -198,6 +203,12 @@ impl Refs {
                 None
             }
         }
+    }
+
+    /// The body a node id names, without diagnostics: the node itself, or the body a
+    /// secondary node sits on (None when the id is not defined).
+    pub fn body_of_id(&self, id: u32) -> Option<usize> {
+        self.body(self.nodes.get(&id)?.0)
     }
 
     /// A curve id (E212 when not defined); marks the curve used.

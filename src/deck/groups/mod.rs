@@ -78,7 +78,9 @@ pub struct Primary {
     /// None when a field of the second card was unreadable or the card is missing.
     pub inertia: Option<Mat3>,
     pub inertia_loc: Loc,
+    /// All false when the FIXED code was unreadable (`fixed_read` false).
     pub fixed: [bool; 6],
+    pub fixed_read: bool,
     pub fixed_loc: Loc,
 }
 

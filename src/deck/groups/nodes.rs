@@ -14,10 +14,15 @@ pub(super) fn coords(f: &[Field], sink: &mut Sink) -> Option<Vec3> {
     Some(Vec3::new(v[0]?, v[1]?, v[2]?))
 }
 
-pub(super) fn fixed_code(f: &Field, sink: &mut Sink) -> [bool; 6] {
+/// The FIXED code; None when it is unreadable (E119, or a value across the field
+/// boundary), so that no check takes its degrees of freedom for free.
+pub(super) fn fixed_code(f: &Field, sink: &mut Sink) -> Option<[bool; 6]> {
     let mut out = [false; 6];
-    if f.spoiled || f.is_blank() {
-        return out;
+    if f.spoiled {
+        return None;
+    }
+    if f.is_blank() {
+        return Some(out);
     }
     let t = f.text(sink);
     if t.len() != 6 || !t.chars().all(|c| c == '0' || c == '1') {
@@ -27,12 +32,12 @@ pub(super) fn fixed_code(f: &Field, sink: &mut Sink) -> [bool; 6] {
             format!("fixed-DOF code `{t}` is not six digits 0 or 1"),
             "six digits 0/1 for X Y Z RX RY RZ, e.g. 110111, or blank (all free)",
         );
-        return out;
+        return None;
     }
     for (k, c) in t.chars().enumerate() {
         out[k] = c == '1';
     }
-    out
+    Some(out)
 }
 
 pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
@@ -61,7 +66,8 @@ pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             mass_loc: f[4].value_loc(),
             inertia: None,
             inertia_loc: pair[0].loc(1, 60, G, "IXX-IZX"),
-            fixed,
+            fixed: fixed.unwrap_or([false; 6]),
+            fixed_read: fixed.is_some(),
             fixed_loc: f[5].loc.clone(),
         };
         match pair.get(1) {
