@@ -266,3 +266,64 @@ fn trap_prescribed_motion_on_a_secondary_node_is_e205_naming_its_primary() {
         "node 11 is a secondary node (it sits on primary node 1); a primary node is required here"
     );
 }
+
+// ---- Trap 3: *CONTROL card 3 without card 2 -----------------------------------------
+
+const RK_CARD2: &str = "$       GX        GY        GZ     GUNIT      NPAR\n        0.        0.        0.   9.80665\n";
+
+#[test]
+fn trap_control_card_3_without_card_2_is_read_as_card_3() {
+    let with = deck("dri_step_rk.hsm");
+    assert!(with.contains(RK_CARD2));
+    let without = with.replace(RK_CARD2, "");
+    let a = read_str(&with, "deck.hsm").expect("the shipped deck reads");
+    let b = read_str(&without, "deck.hsm").unwrap_or_else(|e| panic!("{e}"));
+    assert!(b.warnings.is_empty());
+    match b.model.solution.analysis {
+        hsm::model::Analysis::RungeKutta(r) => assert_eq!(r.rtol, 1e-5),
+        ref other => panic!("read as {other:?}"),
+    }
+    // Card 2's defaults are those the shipped deck writes out.
+    assert_eq!(a.model.solution, b.model.solution);
+}
+
+#[test]
+fn trap_control_unknown_mode_in_place_of_card_2_is_e270_not_a_bad_gx() {
+    let t = deck("dri_step_rk.hsm")
+        .replace(RK_CARD2, "")
+        .replace("RK            1.0E-5", "RKK           1.0E-5");
+    let errs = errors(&t);
+    assert_eq!(errs.len(), 1, "{}", summary(&errs));
+    assert_eq!(errs[0].id, "E270");
+    assert_eq!(errs[0].message, "solution mode `RKK` is not known");
+}
+
+#[test]
+fn trap_control_a_card_after_card_3_given_in_place_of_card_2_is_extra() {
+    let t = deck("dri_step_rk.hsm").replace(RK_CARD2, "");
+    let t = t.replace(
+        "RK            1.0E-5\n",
+        "RK            1.0E-5\n        0.        0.        0.   9.80665\n",
+    );
+    let errs = errors(&t);
+    assert_eq!(errs.len(), 1, "{}", summary(&errs));
+    assert_eq!(errs[0].id, "E117");
+    assert_eq!(
+        errs[0].message,
+        "extra card in *CONTROL: *CONTROL has three cards, and card 3 (the MODE) was the last of them"
+    );
+}
+
+#[test]
+fn trap_control_mode_table_documents_implicit() {
+    let doc =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("docs/deck-format.md"))
+            .unwrap();
+    for field in ["BETA", "GAMMA", "TOL", "MAXIT"] {
+        assert!(
+            doc.lines()
+                .any(|l| l.starts_with(&format!("| IMPLICIT | {field} |"))),
+            "docs/deck-format.md: no row for IMPLICIT {field}"
+        );
+    }
+}

@@ -72,10 +72,18 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         raw.control = Some(c);
         return;
     };
+    // Card 2 is optional: a card after card 1 whose first field is a word (a MODE,
+    // which no gravity component GX can be) is card 3, and card 2 takes its defaults.
+    let (card2, card3, extra) = match s.cards.get(1) {
+        Some(c) if mode_word(c).starts_with(|ch: char| ch.is_ascii_alphabetic()) => {
+            (None, Some(c), s.cards.get(2))
+        }
+        _ => (s.cards.get(1), s.cards.get(2), s.cards.get(3)),
+    };
     // Card 3 first: a modal analysis needs no end time (nor does a deck whose mode
     // is already an error).
     // An unknown mode (reported) asks for nothing more.
-    let mode = s.cards.get(2).map(|card| solution_mode(card, sink));
+    let mode = card3.map(|card| solution_mode(card, sink));
     c.analysis = mode.flatten().unwrap_or_default();
     let f = split(card, G, CONTROL1, false, sink);
     if matches!(mode, Some(None) | Some(Some(Analysis::Modal(_)))) && f[0].is_blank() {
@@ -130,7 +138,7 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     c.print = iv(3, sink);
     c.output = iv(4, sink);
     c.plot = iv(5, sink);
-    if let Some(card) = s.cards.get(1) {
+    if let Some(card) = card2 {
         let f = split(card, G, CONTROL2, false, sink);
         for (k, fk) in f.iter().take(3).enumerate() {
             c.gravity[k] = opt_real(fk, 0.0, sink).unwrap_or(0.0);
@@ -155,8 +163,13 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             _ => {}
         }
     }
-    if let Some(card) = s.cards.get(3) {
-        extra_card(card, G, "*CONTROL has three cards", sink);
+    if let Some(card) = extra {
+        let what = if card2.is_none() {
+            "*CONTROL has three cards, and card 3 (the MODE) was the last of them"
+        } else {
+            "*CONTROL has three cards"
+        };
+        extra_card(card, G, what, sink);
     }
     raw.control = Some(c);
 }
