@@ -126,6 +126,91 @@ impl Solution {
     }
 }
 
+impl Solution {
+    /// The solution mode and its parameters, defaults resolved, as (label, value)
+    /// lines: what `hsm info` and the listing's "deck as interpreted" print, so that
+    /// both name the mode and every parameter it runs with.
+    pub fn mode_parameters(&self) -> Vec<(&'static str, String)> {
+        let sci = |x: f64| format!("{x:.4E}");
+        let equilibrium = |r: &Option<StaticRequest>| match r {
+            None => "no (from the deck's positions)".to_string(),
+            Some(r) => format!(
+                "yes: {} load step{}, TOL {}, MAXIT {}",
+                r.steps,
+                if r.steps == 1 { "" } else { "s" },
+                sci(r.tolerance),
+                r.max_iterations
+            ),
+        };
+        match &self.analysis {
+            Analysis::Explicit { equilibrium: e } => vec![
+                ("solution mode", "EXPLICIT (central difference)".into()),
+                ("initial equilibrium (EQUIL)", equilibrium(e)),
+            ],
+            Analysis::Implicit(r) => vec![
+                (
+                    "solution mode",
+                    "IMPLICIT (Newmark, Newton iterations, at the step DT)".into(),
+                ),
+                ("Newmark BETA", sci(r.beta)),
+                ("Newmark GAMMA", sci(r.gamma)),
+                ("Newton residual TOL", sci(r.tolerance)),
+                ("Newton iterations MAXIT", r.max_iterations.to_string()),
+            ],
+            Analysis::RungeKutta(r) => vec![
+                (
+                    "solution mode",
+                    "RK (Dormand-Prince 5(4), step by the local error)".into(),
+                ),
+                ("relative tolerance RTOL", sci(r.rtol)),
+                (
+                    "absolute floor ATOL",
+                    match r.atol {
+                        Some(a) => sci(a),
+                        None => format!("blank: RTOL = {}", sci(r.rtol)),
+                    },
+                ),
+                (
+                    "smallest step DTMIN",
+                    match r.dt_min {
+                        Some(d) => sci(d),
+                        None => format!("blank: 1E-10 x TEND = {}", sci(1e-10 * self.end_time)),
+                    },
+                ),
+                (
+                    "largest step DTMAX",
+                    match r.dt_max {
+                        Some(d) => sci(d),
+                        None => format!("blank: DTOUT = {}", sci(self.output_interval)),
+                    },
+                ),
+            ],
+            Analysis::Static(r) => vec![
+                ("solution mode", "STATIC (nonlinear, by load steps)".into()),
+                ("load steps NSTEPS", r.steps.to_string()),
+                ("residual TOL", sci(r.tolerance)),
+                ("Newton iterations MAXIT", r.max_iterations.to_string()),
+            ],
+            Analysis::Modal(r) => vec![
+                (
+                    "solution mode",
+                    "MODAL (natural frequencies and modes)".into(),
+                ),
+                ("modes NMODES", r.modes.to_string()),
+                (
+                    "plot amplitude AMPL",
+                    match r.amplitude {
+                        Some(a) => sci(a),
+                        None => "blank: a tenth of the model's size".into(),
+                    },
+                ),
+                ("frames per cycle NFRAME", r.frames.to_string()),
+                ("about the equilibrium (EQUIL)", equilibrium(&r.equilibrium)),
+            ],
+        }
+    }
+}
+
 /// The solution mode (*CONTROL card 3, MODE).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Analysis {

@@ -135,13 +135,16 @@ fn a_deck_step_above_the_initial_estimate_never_starts() {
         "       0.3     0.032",
         "dri_dt",
     );
-    assert_eq!(o.status.code(), Some(1));
+    // An input error now (E298, exit 2, nothing written), as from hsm check, with both
+    // steps named: the DRI critical step of hsm's scheme is
+    // (2/omega)(sqrt(1 + 4 zeta^2) - 2 zeta).
+    assert_eq!(o.status.code(), Some(2));
     let err = String::from_utf8_lossy(&o.stderr);
-    // The DRI critical step of hsm's scheme, (2/omega)(sqrt(1 + 4 zeta^2) - 2 zeta).
     let (omega, zeta) = (52.9f64, 0.224f64);
     let limit = 2.0 / omega * ((1.0 + 4.0 * zeta * zeta).sqrt() - 2.0 * zeta);
     assert!(
-        err.contains("run stopped at t = 0.000000e0") && err.contains(&format!("{limit:.4e}")),
+        err.contains("error[E298]: DT = 3.2000e-2 exceeds the critical step estimate")
+            && err.contains(&format!("{limit:.4e}")),
         "{err}"
     );
 }

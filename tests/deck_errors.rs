@@ -681,6 +681,15 @@ const CASES: &[Case] = &[
         "HIC15 filters its channels at CFC 1000 (the criterion's default class), which needs samples at 10000 Hz or more; the output interval DTOUT = 0.001 gives 1000 Hz",
     ),
     (
+        "e298_step_above_critical",
+        "E298",
+        5,
+        18,
+        "*CONTROL",
+        "DT",
+        "DT = 5.0000e-1 exceeds the critical step estimate 2.0000e-1 of the model at t = 0: the run would stop before its first step",
+    ),
+    (
         "w301_same_body",
         "W301",
         17,
@@ -967,7 +976,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 81);
+    assert_eq!(seen, 82);
 }
 
 #[test]

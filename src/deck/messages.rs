@@ -392,6 +392,11 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "make DTOUT small enough (SAE J211-1 wants at least 10 samples per CFC hertz), or give the criterion another CFC (0: unfiltered)",
     ),
     (
+        "E298",
+        "time step DT above the critical step estimate",
+        "reduce DT below the estimate (hsm info prints it and the element that limits it), or leave DT blank so that the step follows DTFRAC x the estimate",
+    ),
+    (
         "W301",
         "spring between two nodes of the same body",
         "connect nodes of two different bodies: this spring never deforms",

@@ -29,11 +29,31 @@ pub struct Loaded {
     pub warnings: Vec<Diagnostic>,
 }
 
+/// What the reader checks beyond the deck itself.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Checks {
+    /// E298: a DT from the deck above the critical step estimate at t = 0 (the one
+    /// check that needs the built model's time-step estimate). `hsm info` reads without
+    /// it, to show the estimate next to the DT.
+    pub step: bool,
+}
+
+impl Default for Checks {
+    fn default() -> Self {
+        Checks { step: true }
+    }
+}
+
 /// Reads a deck file. An unreadable file is reported as diagnostic E001.
 pub fn read_file(path: &Path) -> Result<Loaded, DeckErrors> {
+    read_file_with(path, Checks::default())
+}
+
+/// `read_file` with the model-level checks chosen.
+pub fn read_file_with(path: &Path, checks: Checks) -> Result<Loaded, DeckErrors> {
     let name = path.display().to_string();
     match std::fs::read(path) {
-        Ok(bytes) => read_bytes(&bytes, &name),
+        Ok(bytes) => read_bytes_with(&bytes, &name, checks),
         Err(e) => {
             let mut sink = Sink::new(&name);
             sink.error(
@@ -64,10 +84,19 @@ pub fn read_str(text: &str, file_name: &str) -> Result<Loaded, DeckErrors> {
 
 /// Reads raw deck bytes (non-UTF-8 bytes are diagnosed, not fatal).
 pub fn read_bytes(bytes: &[u8], file_name: &str) -> Result<Loaded, DeckErrors> {
+    read_bytes_with(bytes, file_name, Checks::default())
+}
+
+/// `read_bytes` with the model-level checks chosen.
+pub fn read_bytes_with(
+    bytes: &[u8],
+    file_name: &str,
+    checks: Checks,
+) -> Result<Loaded, DeckErrors> {
     let mut sink = Sink::new(file_name);
     let sections = card::sections(bytes, &mut sink);
     let raw = groups::parse(&sections, &mut sink);
-    let model = check::build(raw, file_name, &mut sink);
+    let model = check::build(raw, file_name, checks, &mut sink);
     let by_place = |v: &mut Vec<Diagnostic>| v.sort_by_key(|d| (d.line, d.column));
     by_place(&mut sink.errors);
     by_place(&mut sink.warnings);

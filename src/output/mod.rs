@@ -18,6 +18,13 @@ mod num;
 pub mod plotfile;
 pub mod sections_csv;
 
+/// `n one` or `n many`: the one plural form of every count in hsm's messages ("1 error",
+/// "0 warnings", "1 time"), never "warning(s)".
+pub fn counted(n: impl Into<u64>, one: &str, many: &str) -> String {
+    let n = n.into();
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 pub use csv::CsvWriter;
 pub use elements_csv::ElementsCsv;
 pub use listing::{Listing, Peak};

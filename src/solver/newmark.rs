@@ -300,14 +300,15 @@ pub fn run_implicit(
 
 /// What an implicit run did, in a line (the listing's termination section, stderr).
 pub fn summary_line(stats: &ImplicitStats, request: &ImplicitRequest, dt: f64) -> String {
+    use crate::output::counted;
     format!(
-        "implicit Newmark (beta {}, gamma {}): {} steps of {dt:.4e}, {} Newton iterations (at most {} in a step), {} step halvings, largest converged relative residual {:.2e} (TOL {:.1e})",
+        "implicit Newmark (beta {}, gamma {}): {} of {dt:.4e}, {} (at most {} in a step), {}, largest converged relative residual {:.2e} (TOL {:.1e})",
         request.beta,
         request.gamma,
-        stats.steps,
-        stats.iterations,
+        counted(stats.steps, "step", "steps"),
+        counted(stats.iterations, "Newton iteration", "Newton iterations"),
         stats.most_iterations,
-        stats.cuts,
+        counted(stats.cuts, "step halving", "step halvings"),
         stats.worst_residual,
         request.tolerance
     )

@@ -486,12 +486,13 @@ pub fn run_runge_kutta(
 
 /// What a Runge-Kutta run did, in a line (the listing's termination section, stderr).
 pub fn summary_line(stats: &RkStats, request: &RungeKuttaRequest) -> String {
+    use crate::output::counted;
     format!(
-        "Runge-Kutta 5(4) to RTOL {:.1e}: {} steps accepted, {} rejected, {} force evaluations, steps from {:.4e} to {:.4e}",
+        "Runge-Kutta 5(4) to RTOL {:.1e}: {} accepted, {} rejected, {}, steps from {:.4e} to {:.4e}",
         request.rtol,
-        stats.accepted,
+        counted(stats.accepted, "step", "steps"),
         stats.rejected,
-        stats.evaluations,
+        counted(stats.evaluations, "force evaluation", "force evaluations"),
         stats.smallest,
         stats.largest
     )

@@ -175,7 +175,7 @@ impl StepPolicy {
                 .max_by(|&i, &j| cd.v[i].norm().total_cmp(&cd.v[j].norm()))
                 .unwrap_or(0);
             return Some(describe(format!(
-                "the integration created energy {:.4e}, more than {} times the energy supplied {:.4e}; \
+                "the integration created energy {:.4e}, more than {} x the energy supplied {:.4e}; \
                  fastest body {}",
                 e.balance_error, self.energy_growth_limit, *largest, model.bodies[b].id
             )));

@@ -52,7 +52,7 @@ pub enum FilterError {
         minimum_hz: f64,
         cfc: f64,
     },
-    #[error("{times} times but {values} values")]
+    #[error("time samples: {times}, values: {values} (one value per time sample)")]
     LengthMismatch { times: usize, values: usize },
     #[error("at least 2 samples are needed to know the sampling rate, found {0}")]
     TooFewSamples(usize),

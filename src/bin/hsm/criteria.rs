@@ -265,11 +265,11 @@ fn requests(args: &CriteriaArgs) -> Result<Vec<Request>, String> {
             if !ok {
                 let names: Vec<&str> = criterion.inputs().iter().map(|i| i.name).collect();
                 return Err(format!(
-                    "{flag} {spec}: expected {} column(s) ({}), found {}",
+                    "{flag} {spec}: expected {} ({}), found {}",
                     if resultant {
-                        "1 to 3".to_string()
+                        "1 to 3 columns".to_string()
                     } else {
-                        wanted.to_string()
+                        hsm::output::counted(wanted as u64, "column", "columns")
                     },
                     if resultant {
                         "one resultant, or the components to combine".to_string()

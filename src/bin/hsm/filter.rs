@@ -67,9 +67,9 @@ pub fn run(a: FilterArgs) -> ExitCode {
         eprintln!("{}: {n}", a.input.display());
     }
     eprintln!(
-        "{}: {} column(s) filtered at CFC {}; written to {}",
+        "{}: {} filtered at CFC {}; written to {}",
         a.input.display(),
-        text.filtered,
+        hsm::output::counted(text.filtered as u64, "column", "columns"),
         a.cfc,
         out.display()
     );
@@ -161,8 +161,8 @@ fn table(a: &FilterArgs, file: &str, header: &str, flag: Option<f64>) -> Result<
     let t = Table::read(&a.input).map_err(|e| Bad(e.to_string()))?;
     if t.header.len() < 2 {
         return Err(Bad(format!(
-            "{file}:1: expected a time column and at least one column to filter, found {} column(s)",
-            t.header.len()
+            "{file}:1: expected a time column and at least one column to filter, found {}",
+            hsm::output::counted(t.header.len() as u64, "column", "columns")
         )));
     }
     let label = &t.header[0].1;
@@ -346,7 +346,8 @@ fn located(
             1.0 / rate_hz
         ),
         FilterError::TooFewSamples(n) => format!(
-            "{file}: column {col} ({name}): {n} sample(s); at least 2 are needed to know the sampling rate"
+            "{file}: column {col} ({name}): {}; at least 2 are needed to know the sampling rate",
+            hsm::output::counted(*n as u64, "sample", "samples")
         ),
         FilterError::BadInterval(h) => {
             format!("--interval {h}: the resampling interval must be positive")

@@ -66,24 +66,25 @@ fn main() -> ExitCode {
         Command::Check { deck } => match load(&deck) {
             Some(l) => {
                 println!(
-                    "{}: no errors, {} warning(s); {} bodies, {} secondary nodes, {} springs, {} curves{}{}",
+                    "{}: 0 errors, {}; {}, {}, {}, {}{}{}",
                     deck.display(),
-                    l.warnings.len(),
-                    l.model.bodies.len(),
-                    l.model.secondary_nodes.len(),
-                    l.model.springs.len(),
-                    l.model.curves.len(),
+                    count(l.warnings.len(), "warning"),
+                    counted(l.model.bodies.len(), "body", "bodies"),
+                    count(l.model.secondary_nodes.len(), "secondary node"),
+                    count(l.model.springs.len(), "spring"),
+                    count(l.model.curves.len(), "curve"),
                     element_counts(&l.model.elements),
                     match l.model.sections.len() {
                         0 => String::new(),
-                        n => format!(", {n} cross section{}", if n == 1 { "" } else { "s" }),
+                        n => format!(", {}", count(n, "cross section")),
                     }
                 );
                 ExitCode::SUCCESS
             }
             None => ExitCode::from(2),
         },
-        Command::Info { deck } => match load(&deck) {
+        // Read without E298: info shows the estimate next to a DT above it.
+        Command::Info { deck } => match load_with(&deck, deck::Checks { step: false }) {
             Some(l) => {
                 print!(
                     "{}",
@@ -125,16 +126,23 @@ fn element_counts(e: &hsm::model::Elements) -> String {
         }
         counts.push((e.count(kind), kind.info().counted));
     }
+    // The registry's counted nouns are plurals ending in s ("coupled springs",
+    // "surfaces", "contact pairs"): one of them drops the s.
     counts
         .iter()
         .filter(|(n, _)| *n > 0)
-        .map(|(n, name)| format!(", {n} {name}"))
+        .map(|(n, name)| format!(", {}", counted(*n, name.trim_end_matches('s'), name)))
         .collect()
 }
 
 /// Read and check the deck, printing every diagnostic to stderr.
 fn load(deck: &Path) -> Option<Loaded> {
-    match deck::read_file(deck) {
+    load_with(deck, deck::Checks::default())
+}
+
+/// `load` with the reader's model-level checks chosen.
+fn load_with(deck: &Path, checks: deck::Checks) -> Option<Loaded> {
+    match deck::read_file_with(deck, checks) {
         Ok(l) => {
             for w in &l.warnings {
                 eprintln!("{w}");
@@ -207,8 +215,11 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
                 )
             } else {
                 format!(
-                    "{} steps of {:.4e} to {:.4e} (the step followed the critical estimate {} times)",
-                    report.state.step, sc.smallest, sc.largest, sc.changes
+                    "{} steps of {:.4e} to {:.4e} (the step followed the critical estimate {})",
+                    report.state.step,
+                    sc.smallest,
+                    sc.largest,
+                    counted(sc.changes as usize, "time", "times")
                 )
             };
             eprintln!(
@@ -286,7 +297,18 @@ fn e(x: f64) -> String {
     }
 }
 
+/// `n noun`, the noun in the plural unless n is 1 ("1 curve", "0 curves").
+fn count(n: usize, noun: &str) -> String {
+    counted(n, noun, &format!("{noun}s"))
+}
+
+/// `n one` or `n many`.
+fn counted(n: usize, one: &str, many: &str) -> String {
+    hsm::output::counted(n as u64, one, many)
+}
+
 fn summary_text(model: &Model, s: &Summary) -> String {
+    use hsm::model::Analysis;
     let u = &model.units;
     let ts = &s.time_step;
     let limiting = match ts.limiting_spring {
@@ -305,15 +327,10 @@ fn summary_text(model: &Model, s: &Summary) -> String {
         },
     };
     let c = s.centre_of_gravity;
-    format!(
+    let line = |label: &str, value: String| format!("{label:<32}{value}\n");
+    let mut out = format!(
         "{title}\n\
-         bodies {nb} ({free} free, {cons} constrained), secondary nodes {nn}, springs {ns}, curves {nc}\n\
-         total mass                      {mass} [{mu}]\n\
-         centre of gravity               ({cx}, {cy}, {cz}) [{lu}]\n\
-         critical time step (model)      {sys} [{tu}]\n\
-         smallest element estimate       {el} [{tu}] at {limiting}\n\
-         time step used                  {used} [{tu}] ({from})\n\
-         steps to end time {end}    {steps}\n",
+         bodies {nb} ({free} free, {cons} constrained), secondary nodes {nn}, springs {ns}, curves {nc}\n",
         title = model.title,
         nb = model.bodies.len(),
         free = s.free_bodies,
@@ -321,22 +338,83 @@ fn summary_text(model: &Model, s: &Summary) -> String {
         nn = model.secondary_nodes.len(),
         ns = model.springs.len(),
         nc = model.curves.len(),
-        mass = e(s.total_mass),
-        mu = u.mass,
-        cx = e(c.x),
-        cy = e(c.y),
-        cz = e(c.z),
-        lu = u.length,
-        sys = e(ts.system),
-        el = e(ts.element),
-        tu = u.time,
-        used = e(ts.used),
-        from = if ts.from_deck {
-            "from the deck"
-        } else {
-            "DTFRAC x critical estimate"
-        },
-        end = e(model.solution.end_time),
-        steps = s.steps,
-    )
+    );
+    out += &line("total mass", format!("{} [{}]", e(s.total_mass), u.mass));
+    out += &line(
+        "centre of gravity",
+        format!("({}, {}, {}) [{}]", e(c.x), e(c.y), e(c.z), u.length),
+    );
+    for (label, value) in model.solution.mode_parameters() {
+        out += &line(label, value);
+    }
+    out += &line(
+        "critical time step (model)",
+        format!("{} [{}]", e(ts.system), u.time),
+    );
+    out += &line(
+        "smallest element estimate",
+        format!("{} [{}] at {limiting}", e(ts.element), u.time),
+    );
+    let end = e(model.solution.end_time);
+    match model.solution.analysis {
+        Analysis::Explicit { equilibrium } => {
+            let from = if !ts.from_deck {
+                "DTFRAC x critical estimate".to_string()
+            } else if ts.used > ts.system && equilibrium.is_none() {
+                format!(
+                    "from the deck; ABOVE the critical estimate {} by a factor {:.3}: hsm check reports E298 and the run does not start",
+                    e(ts.system),
+                    ts.used / ts.system
+                )
+            } else if ts.used > ts.system {
+                format!(
+                    "from the deck; above the critical estimate {} at the deck's positions: the run checks it again at the settled pose",
+                    e(ts.system)
+                )
+            } else {
+                "from the deck".to_string()
+            };
+            out += &line(
+                "time step used",
+                format!("{} [{}] ({from})", e(ts.used), u.time),
+            );
+            out += &format!("steps to end time {end}    {}\n", s.steps);
+        }
+        Analysis::Implicit(_) => {
+            out += &line(
+                "time step used",
+                format!(
+                    "{} [{}] (from the deck, {:.3} x the explicit critical estimate)",
+                    e(ts.used),
+                    u.time,
+                    ts.used / ts.system
+                ),
+            );
+            out += &format!("steps to end time {end}    {}\n", s.steps);
+        }
+        Analysis::RungeKutta(_) => {
+            out += &line(
+                "time step used",
+                "chosen by the local error estimate between DTMIN and DTMAX (DT, DTFRAC not used)"
+                    .into(),
+            );
+            out += &line(
+                "steps to end time",
+                format!("{end}: known only after the run (the listing and run summary give them)"),
+            );
+        }
+        Analysis::Static(r) => {
+            out += &line(
+                "load steps",
+                format!("{} to pseudo-time {end} (no time step)", r.steps),
+            );
+        }
+        Analysis::Modal(_) => {
+            out += &line(
+                "time step used",
+                "none (a modal analysis does not integrate)".into(),
+            );
+        }
+    }
+    out
 }

@@ -30,7 +30,7 @@ fn deck_loc(raw: &Raw, group: &'static str) -> Loc {
 }
 
 /// Runs every cross-check; returns the model when no error was found anywhere.
-pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
+pub fn build(raw: Raw, source: &str, checks: super::Checks, sink: &mut Sink) -> Option<Model> {
     if raw.control.is_none() {
         sink.error(
             "E115",
@@ -369,6 +369,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     }
     let ctl = raw.control?;
     let end = ctl.end_time?;
+    let dt_loc = ctl.dt_loc.clone();
     let bodies = raw
         .primaries
         .iter()
@@ -416,7 +417,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         (c.x, c.y) = (f.x, f.y);
         filters.push(f.filter);
     }
-    Some(Model {
+    let model = Model {
         source: source.to_string(),
         title: raw.title.unwrap_or_default(),
         units: raw.units.unwrap_or_default(),
@@ -451,7 +452,36 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             .collect(),
         sections,
         criteria,
-    })
+    };
+    if let Some(loc) = dt_loc.filter(|_| checks.step) {
+        step_above_critical(&model, &loc, sink);
+    }
+    sink.errors.is_empty().then_some(model)
+}
+
+/// E298: a time step DT from the deck above the critical step estimate of the model at
+/// t = 0 (`solver::timestep::estimate`, the estimate the run checks before its first
+/// step). Only the explicit integration without an initial equilibrium is checked here:
+/// the implicit step may exceed the explicit limit, the Runge-Kutta, static and modal
+/// modes do not use DT, and an initial equilibrium moves the model before the first
+/// step (the run checks that pose).
+fn step_above_critical(model: &Model, loc: &Loc, sink: &mut Sink) {
+    let (crate::model::Analysis::Explicit { equilibrium: None }, Some(dt)) =
+        (&model.solution.analysis, model.solution.dt)
+    else {
+        return;
+    };
+    let estimate = crate::solver::timestep::estimate(model).system;
+    if dt > estimate {
+        sink.error(
+            "E298",
+            loc,
+            format!(
+                "DT = {dt:.4e} exceeds the critical step estimate {estimate:.4e} of the model at t = 0: the run would stop before its first step"
+            ),
+            format!("a time step <= {estimate:.4e}, or DT blank for DTFRAC x the estimate"),
+        );
+    }
 }
 
 /// Defines `id` (when the card gave one) as `value`, remembering the line it is defined

@@ -58,6 +58,7 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     let mut c = Control {
         end_time: None,
         dt: None,
+        dt_loc: None,
         dt_fraction: Solution::DT_FRACTION,
         print: None,
         output: None,
@@ -95,6 +96,7 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     }
     match blank_real(&f[1], sink) {
         Some(Some(dt)) => {
+            c.dt_loc = Some(f[1].value_loc());
             c.dt = positive(
                 &f[1],
                 Some(dt),

@@ -57,6 +57,8 @@ use crate::model::{Mat3, Units, Vec3};
 pub struct Control {
     pub end_time: Option<f64>,
     pub dt: Option<f64>,
+    /// Where DT is written (for the model-level check of the step, E298).
+    pub dt_loc: Option<Loc>,
     pub dt_fraction: f64,
     pub print: Option<f64>,
     pub output: Option<f64>,

@@ -3,7 +3,7 @@
 use super::super::channels::{Dim, UnitLabels};
 use super::super::num::Sci;
 use super::*;
-use crate::model::{DOF_NAMES, Extrapolation, Model, TimeFunction};
+use crate::model::{Analysis, DOF_NAMES, Extrapolation, Model, TimeFunction};
 use std::fmt::Write as _;
 use std::io::{self, Write};
 
@@ -22,18 +22,34 @@ impl<W: Write> Listing<W> {
         let s = &model.solution;
         writeln!(w)?;
         writeln!(w, "  control and solution (defaults resolved)")?;
-        match s.dt {
-            Some(dt) => item(w, &format!("time step {}", u(l, Dim::Time)), Sci(dt))?,
-            None => item(
+        for (label, value) in s.mode_parameters() {
+            item(w, label, value)?;
+        }
+        let step = format!("time step {}", u(l, Dim::Time));
+        match (&s.analysis, s.dt) {
+            (Analysis::Explicit { .. }, Some(dt)) | (Analysis::Implicit(_), Some(dt)) => {
+                item(w, &step, Sci(dt))?
+            }
+            (Analysis::Explicit { .. }, None) => item(
                 w,
-                &format!("time step {}", u(l, Dim::Time)),
+                &step,
                 format_args!(
                     "blank: {} x critical step estimate",
                     Sci(s.dt_fraction).to_string().trim()
                 ),
             )?,
+            (Analysis::RungeKutta(_), _) => item(
+                w,
+                &step,
+                "chosen by the local error estimate (DT, DTFRAC not used)",
+            )?,
+            (Analysis::Static(_), _) | (Analysis::Modal(_), _) | (Analysis::Implicit(_), None) => {
+                item(w, &step, "not used")?
+            }
         }
-        item(w, "fraction of critical step", Sci(s.dt_fraction))?;
+        if matches!(s.analysis, Analysis::Explicit { .. }) {
+            item(w, "fraction of critical step", Sci(s.dt_fraction))?;
+        }
         item(w, &format!("end time {}", u(l, Dim::Time)), Sci(s.end_time))?;
         item(
             w,

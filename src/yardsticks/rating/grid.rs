@@ -25,7 +25,11 @@ fn check(name: &'static str, c: &Curve) -> Result<(), RatingError> {
         })
     };
     if c.t.len() != c.y.len() {
-        return err(format!("{} times but {} values", c.t.len(), c.y.len()));
+        return err(format!(
+            "time samples: {}, values: {} (one value per time sample)",
+            c.t.len(),
+            c.y.len()
+        ));
     }
     if c.t.len() < 2 {
         return err(format!("{} samples; at least 2 are needed", c.t.len()));
