@@ -13,7 +13,7 @@ only, never a time or a path of the machine, so a byte difference is a differenc
 results. Prints one line per deck and exits 1 when any file differs or a run fails.
 
 Build the old binary from the commit before the change, e.g.
-    git worktree add /tmp/before <commit> && cargo build --release --manifest-path /tmp/before/Cargo.toml
+    git worktree add ../before <commit> && cargo build --release --manifest-path ../before/Cargo.toml
 Standard library only.
 """
 

@@ -185,12 +185,21 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
                 .map(|m| format!("{:.4e}", m.frequency()))
                 .collect();
             eprintln!(
-                "{}: modal analysis of {} degrees of freedom in {seconds:.2} s; lowest elastic frequencies {} per {}; {} mode plot files; results in {}",
+                "{}: modal analysis of {} in {seconds:.2} s; lowest elastic {} {} per {}; {}; results in {}",
                 deck.display(),
-                result.linearised.len(),
+                counted(
+                    result.linearised.len(),
+                    "degree of freedom",
+                    "degrees of freedom"
+                ),
+                if lowest.len() == 1 {
+                    "frequency"
+                } else {
+                    "frequencies"
+                },
                 lowest.join(", "),
                 model.units.time,
-                files.plots.len(),
+                counted(files.plots.len(), "mode plot file", "mode plot files"),
                 dir.display()
             );
             ExitCode::SUCCESS
