@@ -220,3 +220,40 @@ fn trap_no_message_in_the_sources_counts_with_s_in_parentheses() {
     }
     assert!(bad.is_empty(), "{}", bad.join("\n"));
 }
+
+// ---- Trap 8: long curves summarised in the listing ------------------------------------
+
+#[test]
+fn trap_long_curve_is_summarised_in_the_listing_and_echoed_on_request() {
+    // The peer chain's pulse has 10 001 points (one every 0.01 ms over 100 ms).
+    let summary = listing_of(&deck("chain_n8.hsm"), "curve-summary", &[]);
+    let at = summary
+        .lines()
+        .position(|l| l.contains("curve 1   points 10001"))
+        .expect("curve 1 in the listing");
+    let block: Vec<&str> = summary.lines().skip(at + 1).take(5).collect();
+    assert_eq!(
+        block,
+        [
+            "     point            x            y   (summary of 10001 points; hsm run --echo-curves lists all)",
+            "         1  0.00000E+00  0.00000E+00   first",
+            "     10001  1.00000E+02  0.00000E+00   last",
+            "      5001  5.00000E+01  1.00000E+00   largest y",
+            "         1  0.00000E+00  0.00000E+00   smallest y",
+        ]
+    );
+    let full = listing_of(&deck("chain_n8.hsm"), "curve-echo", &["--echo-curves"]);
+    assert_eq!(
+        full.lines().count(),
+        summary.lines().count() + 10001 - 4,
+        "--echo-curves lists every point"
+    );
+    assert!(full.contains("     10001  1.00000E+02  0.00000E+00\n"));
+    // A short curve (the DRI step's 2 points) is listed in full either way.
+    let dri = listing_of(&deck("dri_step.hsm"), "short-curve", &[]);
+    assert!(dri.contains("         2  1.00000E+03  1.00000E+00\n"));
+    assert!(!dri.contains("summary of"));
+    // The switch is in the CLI help.
+    let o = hsm().args(["run", "--help"]).output().unwrap();
+    assert!(stdout(&o).contains("--echo-curves"));
+}

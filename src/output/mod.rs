@@ -104,6 +104,11 @@ impl OutputFolder {
         self.dir.join(format!("{}.hsp", self.deck_stem))
     }
 
+    /// What the listing's echo of the input shows.
+    pub fn set_listing_options(&mut self, options: listing::ListingOptions) {
+        self.listing.set_options(options);
+    }
+
     /// The listing writer, e.g. for its peak values.
     pub fn listing(&self) -> &Listing<BufWriter<fs::File>> {
         &self.listing

@@ -57,6 +57,7 @@ pub fn write_modal(
     summary: &Summary,
     result: &ModalResult,
     request: &ModalRequest,
+    options: super::listing::ListingOptions,
 ) -> io::Result<ModalFiles> {
     std::fs::create_dir_all(dir)
         .map_err(|e| io::Error::new(e.kind(), format!("{}: {e}", dir.display())))?;
@@ -65,6 +66,7 @@ pub fn write_modal(
 
     let listing = dir.join(format!("{stem}.lst"));
     let mut l = Listing::create(&listing)?;
+    l.set_options(options);
     l.write_preamble(model, summary)?;
     l.write_text(&table(model, result, count, &labels))?;
     l.flush()?;

@@ -98,6 +98,17 @@ pub fn run_in_folder(
     stem: &str,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<Outcome, RunError> {
+    run_in_folder_with(model, dir, stem, Default::default(), progress)
+}
+
+/// `run_in_folder` with the listing's options (`hsm run --echo-curves`).
+pub fn run_in_folder_with(
+    model: &Model,
+    dir: &std::path::Path,
+    stem: &str,
+    listing: crate::output::listing::ListingOptions,
+    progress: &mut dyn FnMut(u64, u64),
+) -> Result<Outcome, RunError> {
     if let Analysis::Modal(request) = model.solution.analysis {
         let result = super::modal::modal_about(model, request.equilibrium.as_ref())
             .map_err(|e| RunError::Static(format!("modal analysis: {e}")))?;
@@ -108,6 +119,7 @@ pub fn run_in_folder(
             &summary(model),
             &result,
             &request,
+            listing,
         )?;
         return Ok(Outcome::Modal { result, files });
     }
@@ -117,5 +129,6 @@ pub fn run_in_folder(
             format!("cannot create the output folder {}: {e}", dir.display()),
         ))
     })?;
+    folder.set_listing_options(listing);
     run(model, &mut folder, progress).map(Outcome::Integration)
 }

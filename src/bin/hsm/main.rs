@@ -11,7 +11,8 @@ mod run_criteria;
 use clap::{Parser, Subcommand};
 use hsm::deck::{self, Loaded};
 use hsm::model::Model;
-use hsm::solver::run::{Outcome, run_in_folder};
+use hsm::output::listing::ListingOptions;
+use hsm::solver::run::{Outcome, run_in_folder_with};
 use hsm::state::Summary;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -44,6 +45,10 @@ enum Command {
         /// No progress bar.
         #[arg(short, long)]
         quiet: bool,
+        /// List every point of every curve in the listing (by default a curve of more
+        /// than 20 points is summarised: count, first and last points, extrema).
+        #[arg(long)]
+        echo_curves: bool,
     },
     /// Read and check a deck only: report every error and warning.
     Check { deck: PathBuf },
@@ -99,6 +104,7 @@ fn main() -> ExitCode {
             output,
             threads,
             quiet,
+            echo_curves,
         } => {
             let Some(l) = load(&deck) else {
                 return ExitCode::from(2);
@@ -109,7 +115,13 @@ fn main() -> ExitCode {
                     .num_threads(threads)
                     .build_global();
             }
-            run(&deck, output, &l.model, quiet)
+            run(
+                &deck,
+                output,
+                &l.model,
+                quiet,
+                ListingOptions { echo_curves },
+            )
         }
     }
 }
@@ -162,12 +174,18 @@ fn stem(deck: &Path) -> String {
         .unwrap_or_else(|| "hsm".into())
 }
 
-fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> ExitCode {
+fn run(
+    deck: &Path,
+    output: Option<PathBuf>,
+    model: &Model,
+    quiet: bool,
+    listing: ListingOptions,
+) -> ExitCode {
     let stem = stem(deck);
     let dir = output.unwrap_or_else(|| PathBuf::from(format!("{stem}.out")));
     let mut bar = Progress::new(quiet);
     let started = Instant::now();
-    let result = run_in_folder(model, &dir, &stem, &mut |step, steps| {
+    let result = run_in_folder_with(model, &dir, &stem, listing, &mut |step, steps| {
         bar.update(step, steps)
     });
     bar.finish();

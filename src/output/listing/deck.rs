@@ -207,9 +207,14 @@ impl<W: Write> Listing<W> {
             if let Some(f) = model.filters.iter().find(|f| f.curve == i) {
                 writeln!(w, "{}", filter_line(f))?;
             }
-            writeln!(w, "{:>ID_W$}{:>COL_W$}{:>COL_W$}", "point", "x", "y")?;
-            for (k, (x, y)) in c.x.iter().zip(&c.y).enumerate() {
-                writeln!(w, "{:>ID_W$}{}{}", k + 1, Sci(*x), Sci(*y))?;
+            let n = c.x.len();
+            if n <= CURVE_ECHO_POINTS || self.options.echo_curves {
+                writeln!(w, "{:>ID_W$}{:>COL_W$}{:>COL_W$}", "point", "x", "y")?;
+                for (k, (x, y)) in c.x.iter().zip(&c.y).enumerate() {
+                    writeln!(w, "{:>ID_W$}{}{}", k + 1, Sci(*x), Sci(*y))?;
+                }
+            } else {
+                write_curve_summary(w, c)?;
             }
         }
 
@@ -328,4 +333,32 @@ fn filter_line(f: &crate::model::CurveFilter) -> String {
         f.cfc,
         Sci(f.seconds_per_unit).to_string().trim()
     )
+}
+
+/// A long curve in five lines: its first and last points and where it is largest and
+/// smallest, with the switch that prints every point.
+fn write_curve_summary(w: &mut impl Write, c: &crate::model::Curve) -> io::Result<()> {
+    let n = c.x.len();
+    let at = |k: usize| (k + 1, c.x[k], c.y[k]);
+    let largest = (0..n)
+        .max_by(|&a, &b| c.y[a].total_cmp(&c.y[b]))
+        .unwrap_or(0);
+    let smallest = (0..n)
+        .min_by(|&a, &b| c.y[a].total_cmp(&c.y[b]))
+        .unwrap_or(0);
+    writeln!(
+        w,
+        "{:>ID_W$}{:>COL_W$}{:>COL_W$}   (summary of {n} points; hsm run --echo-curves lists all)",
+        "point", "x", "y"
+    )?;
+    for (what, k) in [
+        ("first", 0),
+        ("last", n - 1),
+        ("largest y", largest),
+        ("smallest y", smallest),
+    ] {
+        let (p, x, y) = at(k);
+        writeln!(w, "{p:>ID_W$}{}{}   {what}", Sci(x), Sci(y))?;
+    }
+    Ok(())
 }

@@ -105,9 +105,22 @@ struct Ctx {
     states: u64,
 }
 
+/// Curves of more points than this are summarised in the listing's echo of the input
+/// (count, first and last points, extrema) unless `ListingOptions::echo_curves`.
+pub const CURVE_ECHO_POINTS: usize = 20;
+
+/// How much of the input the listing echoes.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct ListingOptions {
+    /// Every point of every curve (`hsm run --echo-curves`); default: curves of more
+    /// than `CURVE_ECHO_POINTS` points are summarised.
+    pub echo_curves: bool,
+}
+
 /// The listing writer.
 pub struct Listing<W: Write = BufWriter<File>> {
     out: W,
+    options: ListingOptions,
     ctx: Option<Ctx>,
     /// Step changes during the run: count, smallest and largest step, last change time.
     step_changes: (u64, f64, f64, f64),
@@ -222,11 +235,17 @@ impl<W: Write> Listing<W> {
     pub fn new(out: W) -> Self {
         Listing {
             out,
+            options: ListingOptions::default(),
             ctx: None,
             step_changes: (0, 0.0, 0.0, 0.0),
             solution: String::new(),
             criteria: String::new(),
         }
+    }
+
+    /// What the echo of the input shows (set before `begin`).
+    pub fn set_options(&mut self, options: ListingOptions) {
+        self.options = options;
     }
 
     pub fn into_inner(self) -> W {
