@@ -294,7 +294,7 @@ fn hsm_check_names_the_element_counts() {
         .unwrap();
     assert!(o.status.success());
     let text = String::from_utf8_lossy(&o.stdout);
-    assert!(text.trim_end().ends_with("1 curves, 5 beams"), "{text}");
+    assert!(text.trim_end().ends_with("1 curve, 5 beams"), "{text}");
 }
 
 /// Two bodies 1 m apart along z, each with a secondary node; lines 1-12.
