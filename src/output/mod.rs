@@ -18,6 +18,13 @@ mod num;
 pub mod plotfile;
 pub mod sections_csv;
 
+/// `n one` or `n many`: the one plural form of every count in hsm's messages ("1 error",
+/// "0 warnings", "1 time"), never "warning(s)".
+pub fn counted(n: impl Into<u64>, one: &str, many: &str) -> String {
+    let n = n.into();
+    format!("{n} {}", if n == 1 { one } else { many })
+}
+
 pub use csv::CsvWriter;
 pub use elements_csv::ElementsCsv;
 pub use listing::{Listing, Peak};
@@ -102,6 +109,11 @@ impl OutputFolder {
 
     pub fn plot_path(&self) -> PathBuf {
         self.dir.join(format!("{}.hsp", self.deck_stem))
+    }
+
+    /// What the listing's echo of the input shows.
+    pub fn set_listing_options(&mut self, options: listing::ListingOptions) {
+        self.listing.set_options(options);
     }
 
     /// The listing writer, e.g. for its peak values.

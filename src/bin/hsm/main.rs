@@ -11,7 +11,8 @@ mod run_criteria;
 use clap::{Parser, Subcommand};
 use hsm::deck::{self, Loaded};
 use hsm::model::Model;
-use hsm::solver::run::{Outcome, run_in_folder};
+use hsm::output::listing::ListingOptions;
+use hsm::solver::run::{Outcome, run_in_folder_with};
 use hsm::state::Summary;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -44,6 +45,10 @@ enum Command {
         /// No progress bar.
         #[arg(short, long)]
         quiet: bool,
+        /// List every point of every curve in the listing (by default a curve of more
+        /// than 20 points is summarised: count, first and last points, extrema).
+        #[arg(long)]
+        echo_curves: bool,
     },
     /// Read and check a deck only: report every error and warning.
     Check { deck: PathBuf },
@@ -66,24 +71,25 @@ fn main() -> ExitCode {
         Command::Check { deck } => match load(&deck) {
             Some(l) => {
                 println!(
-                    "{}: no errors, {} warning(s); {} bodies, {} secondary nodes, {} springs, {} curves{}{}",
+                    "{}: 0 errors, {}; {}, {}, {}, {}{}{}",
                     deck.display(),
-                    l.warnings.len(),
-                    l.model.bodies.len(),
-                    l.model.secondary_nodes.len(),
-                    l.model.springs.len(),
-                    l.model.curves.len(),
+                    count(l.warnings.len(), "warning"),
+                    counted(l.model.bodies.len(), "body", "bodies"),
+                    count(l.model.secondary_nodes.len(), "secondary node"),
+                    count(l.model.springs.len(), "spring"),
+                    count(l.model.curves.len(), "curve"),
                     element_counts(&l.model.elements),
                     match l.model.sections.len() {
                         0 => String::new(),
-                        n => format!(", {n} cross section{}", if n == 1 { "" } else { "s" }),
+                        n => format!(", {}", count(n, "cross section")),
                     }
                 );
                 ExitCode::SUCCESS
             }
             None => ExitCode::from(2),
         },
-        Command::Info { deck } => match load(&deck) {
+        // Read without E298: info shows the estimate next to a DT above it.
+        Command::Info { deck } => match load_with(&deck, deck::Checks { step: false }) {
             Some(l) => {
                 print!(
                     "{}",
@@ -98,6 +104,7 @@ fn main() -> ExitCode {
             output,
             threads,
             quiet,
+            echo_curves,
         } => {
             let Some(l) = load(&deck) else {
                 return ExitCode::from(2);
@@ -108,7 +115,13 @@ fn main() -> ExitCode {
                     .num_threads(threads)
                     .build_global();
             }
-            run(&deck, output, &l.model, quiet)
+            run(
+                &deck,
+                output,
+                &l.model,
+                quiet,
+                ListingOptions { echo_curves },
+            )
         }
     }
 }
@@ -125,16 +138,23 @@ fn element_counts(e: &hsm::model::Elements) -> String {
         }
         counts.push((e.count(kind), kind.info().counted));
     }
+    // The registry's counted nouns are plurals ending in s ("coupled springs",
+    // "surfaces", "contact pairs"): one of them drops the s.
     counts
         .iter()
         .filter(|(n, _)| *n > 0)
-        .map(|(n, name)| format!(", {n} {name}"))
+        .map(|(n, name)| format!(", {}", counted(*n, name.trim_end_matches('s'), name)))
         .collect()
 }
 
 /// Read and check the deck, printing every diagnostic to stderr.
 fn load(deck: &Path) -> Option<Loaded> {
-    match deck::read_file(deck) {
+    load_with(deck, deck::Checks::default())
+}
+
+/// `load` with the reader's model-level checks chosen.
+fn load_with(deck: &Path, checks: deck::Checks) -> Option<Loaded> {
+    match deck::read_file_with(deck, checks) {
         Ok(l) => {
             for w in &l.warnings {
                 eprintln!("{w}");
@@ -154,12 +174,18 @@ fn stem(deck: &Path) -> String {
         .unwrap_or_else(|| "hsm".into())
 }
 
-fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> ExitCode {
+fn run(
+    deck: &Path,
+    output: Option<PathBuf>,
+    model: &Model,
+    quiet: bool,
+    listing: ListingOptions,
+) -> ExitCode {
     let stem = stem(deck);
     let dir = output.unwrap_or_else(|| PathBuf::from(format!("{stem}.out")));
     let mut bar = Progress::new(quiet);
     let started = Instant::now();
-    let result = run_in_folder(model, &dir, &stem, &mut |step, steps| {
+    let result = run_in_folder_with(model, &dir, &stem, listing, &mut |step, steps| {
         bar.update(step, steps)
     });
     bar.finish();
@@ -177,12 +203,21 @@ fn run(deck: &Path, output: Option<PathBuf>, model: &Model, quiet: bool) -> Exit
                 .map(|m| format!("{:.4e}", m.frequency()))
                 .collect();
             eprintln!(
-                "{}: modal analysis of {} degrees of freedom in {seconds:.2} s; lowest elastic frequencies {} per {}; {} mode plot files; results in {}",
+                "{}: modal analysis of {} in {seconds:.2} s; lowest elastic {} {} per {}; {}; results in {}",
                 deck.display(),
-                result.linearised.len(),
+                counted(
+                    result.linearised.len(),
+                    "degree of freedom",
+                    "degrees of freedom"
+                ),
+                if lowest.len() == 1 {
+                    "frequency"
+                } else {
+                    "frequencies"
+                },
                 lowest.join(", "),
                 model.units.time,
-                files.plots.len(),
+                counted(files.plots.len(), "mode plot file", "mode plot files"),
                 dir.display()
             );
             ExitCode::SUCCESS
@@ -295,7 +330,18 @@ fn e(x: f64) -> String {
     }
 }
 
+/// `n noun`, the noun in the plural unless n is 1 ("1 curve", "0 curves").
+fn count(n: usize, noun: &str) -> String {
+    counted(n, noun, &format!("{noun}s"))
+}
+
+/// `n one` or `n many`.
+fn counted(n: usize, one: &str, many: &str) -> String {
+    hsm::output::counted(n as u64, one, many)
+}
+
 fn summary_text(model: &Model, s: &Summary) -> String {
+    use hsm::model::Analysis;
     let u = &model.units;
     let ts = &s.time_step;
     let limiting = match ts.limiting_spring {
@@ -314,15 +360,10 @@ fn summary_text(model: &Model, s: &Summary) -> String {
         },
     };
     let c = s.centre_of_gravity;
-    format!(
+    let line = |label: &str, value: String| format!("{label:<32}{value}\n");
+    let mut out = format!(
         "{title}\n\
-         bodies {nb} ({free} free, {cons} constrained), secondary nodes {nn}, springs {ns}, curves {nc}\n\
-         total mass                      {mass} [{mu}]\n\
-         centre of gravity               ({cx}, {cy}, {cz}) [{lu}]\n\
-         critical time step (model)      {sys} [{tu}]\n\
-         smallest element estimate       {el} [{tu}] at {limiting}\n\
-         time step used                  {used} [{tu}] ({from})\n\
-         steps to end time {end}    {steps}\n",
+         bodies {nb} ({free} free, {cons} constrained), secondary nodes {nn}, springs {ns}, curves {nc}\n",
         title = model.title,
         nb = model.bodies.len(),
         free = s.free_bodies,
@@ -330,22 +371,83 @@ fn summary_text(model: &Model, s: &Summary) -> String {
         nn = model.secondary_nodes.len(),
         ns = model.springs.len(),
         nc = model.curves.len(),
-        mass = e(s.total_mass),
-        mu = u.mass,
-        cx = e(c.x),
-        cy = e(c.y),
-        cz = e(c.z),
-        lu = u.length,
-        sys = e(ts.system),
-        el = e(ts.element),
-        tu = u.time,
-        used = e(ts.used),
-        from = if ts.from_deck {
-            "from the deck"
-        } else {
-            "DTFRAC x critical estimate"
-        },
-        end = e(model.solution.end_time),
-        steps = s.steps,
-    )
+    );
+    out += &line("total mass", format!("{} [{}]", e(s.total_mass), u.mass));
+    out += &line(
+        "centre of gravity",
+        format!("({}, {}, {}) [{}]", e(c.x), e(c.y), e(c.z), u.length),
+    );
+    for (label, value) in model.solution.mode_parameters() {
+        out += &line(label, value);
+    }
+    out += &line(
+        "critical time step (model)",
+        format!("{} [{}]", e(ts.system), u.time),
+    );
+    out += &line(
+        "smallest element estimate",
+        format!("{} [{}] at {limiting}", e(ts.element), u.time),
+    );
+    let end = e(model.solution.end_time);
+    match model.solution.analysis {
+        Analysis::Explicit { equilibrium } => {
+            let from = if !ts.from_deck {
+                "DTFRAC x critical estimate".to_string()
+            } else if ts.used > ts.system && equilibrium.is_none() {
+                format!(
+                    "from the deck; ABOVE the critical estimate {} by a factor {:.3}: hsm check reports E298 and the run does not start",
+                    e(ts.system),
+                    ts.used / ts.system
+                )
+            } else if ts.used > ts.system {
+                format!(
+                    "from the deck; above the critical estimate {} at the deck's positions: the run checks it again at the settled pose",
+                    e(ts.system)
+                )
+            } else {
+                "from the deck".to_string()
+            };
+            out += &line(
+                "time step used",
+                format!("{} [{}] ({from})", e(ts.used), u.time),
+            );
+            out += &format!("steps to end time {end}    {}\n", s.steps);
+        }
+        Analysis::Implicit(_) => {
+            out += &line(
+                "time step used",
+                format!(
+                    "{} [{}] (from the deck, {:.3} x the explicit critical estimate)",
+                    e(ts.used),
+                    u.time,
+                    ts.used / ts.system
+                ),
+            );
+            out += &format!("steps to end time {end}    {}\n", s.steps);
+        }
+        Analysis::RungeKutta(_) => {
+            out += &line(
+                "time step used",
+                "chosen by the local error estimate between DTMIN and DTMAX (DT, DTFRAC not used)"
+                    .into(),
+            );
+            out += &line(
+                "steps to end time",
+                format!("{end}: known only after the run (the listing and run summary give them)"),
+            );
+        }
+        Analysis::Static(r) => {
+            out += &line(
+                "load steps",
+                format!("{} to pseudo-time {end} (no time step)", r.steps),
+            );
+        }
+        Analysis::Modal(_) => {
+            out += &line(
+                "time step used",
+                "none (a modal analysis does not integrate)".into(),
+            );
+        }
+    }
+    out
 }

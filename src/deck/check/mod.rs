@@ -30,7 +30,7 @@ fn deck_loc(raw: &Raw, group: &'static str) -> Loc {
 }
 
 /// Runs every cross-check; returns the model when no error was found anywhere.
-pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
+pub fn build(raw: Raw, source: &str, checks: super::Checks, sink: &mut Sink) -> Option<Model> {
     if raw.control.is_none() {
         sink.error(
             "E115",
@@ -135,6 +135,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
                 .as_ref()
                 .and_then(|c| c.output.or(c.end_time.map(|e| e / 1000.0))),
             sections: &sections,
+            written_sections: raw.cross_sections.iter().filter_map(|c| c.id).collect(),
         },
         sink,
     );
@@ -142,6 +143,24 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     // Prescribed motion.
     let mut prescribed: Vec<PrescribedMotion> = Vec::new();
     let mut taken: HashMap<(usize, usize), usize> = HashMap::new();
+    // What the motion cards meant to constrain, for the mass and inertia checks: the
+    // DOFs named by a card that failed (on a secondary node, a curve missing) count as
+    // constrained, and a body named by a card whose DOF is unreadable is not checked,
+    // so that the card's own error is the one reported, not an E208 echoing it.
+    let mut meant: std::collections::HashSet<(usize, usize)> = Default::default();
+    let mut unsure: std::collections::HashSet<usize> = Default::default();
+    for m in &raw.motions {
+        if let Some(b) = m.node.and_then(|id| refs.body_of_id(id)) {
+            match m.dof {
+                Some(d) => {
+                    meant.insert((b, d));
+                }
+                None => {
+                    unsure.insert(b);
+                }
+            }
+        }
+    }
     for m in &raw.motions {
         let body = refs.primary(m.node, &m.node_loc, sink);
         let function = refs.function(&m.function, sink);
@@ -289,9 +308,18 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
     }
 
     // Mass and inertia, now that constraints are known.
-    let constrained =
-        |b: usize, dof: usize| raw.primaries[b].fixed[dof] || taken.contains_key(&(b, dof));
+    let constrained = |b: usize, dof: usize| {
+        raw.primaries[b].fixed[dof] || taken.contains_key(&(b, dof)) || meant.contains(&(b, dof))
+    };
     for (b, p) in raw.primaries.iter().enumerate() {
+        // Constraints not known (FIXED unreadable, a motion's DOF unreadable): the
+        // error already given is the cause; E208 and E209 would only echo it.
+        if !p.fixed_read || unsure.contains(&b) {
+            continue;
+        }
+        // A node whose id could not be read is named by its line, never as "node 0".
+        let name =
+            p.id.map_or_else(|| format!("on line {}", p.id_loc.line), |i| i.to_string());
         let trans_free = (0..3).any(|d| !constrained(b, d));
         let rot_free = (3..6).any(|d| !constrained(b, d));
         if let Some(m) = p.mass
@@ -301,8 +329,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
                 "E208",
                 &p.mass_loc,
                 format!(
-                    "node {} has mass {m}{}",
-                    p.id.unwrap_or(0),
+                    "node {name} has mass {m}{}",
                     if m < 0.0 {
                         ""
                     } else {
@@ -320,12 +347,13 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             && rot_free
             && i.cholesky().is_none()
         {
-            sink.error("E209", &p.inertia_loc, format!("node {} has an inertia tensor that is not positive definite, and free rotations", p.id.unwrap_or(0)), "a symmetric positive definite tensor (0 only when RX, RY and RZ are all fixed or prescribed)");
+            sink.error("E209", &p.inertia_loc, format!("node {name} has an inertia tensor that is not positive definite, and free rotations"), "a symmetric positive definite tensor (0 only when RX, RY and RZ are all fixed or prescribed)");
         }
     }
 
     for (i, c) in raw.curves.iter().enumerate() {
-        if !refs.used[i] {
+        // A curve whose id could not be read cannot be used: its E102 says so already.
+        if !refs.used[i] && c.id.is_some() {
             sink.warn(
                 "W302",
                 &c.id_loc,
@@ -335,11 +363,13 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         }
     }
 
+    refs.finish(sink);
     if !sink.errors.is_empty() {
         return None;
     }
     let ctl = raw.control?;
     let end = ctl.end_time?;
+    let dt_loc = ctl.dt_loc.clone();
     let bodies = raw
         .primaries
         .iter()
@@ -374,7 +404,7 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
         (c.x, c.y) = (f.x, f.y);
         filters.push(f.filter);
     }
-    Some(Model {
+    let model = Model {
         source: source.to_string(),
         title: raw.title.unwrap_or_default(),
         units: raw.units.unwrap_or_default(),
@@ -410,7 +440,36 @@ pub fn build(raw: Raw, source: &str, sink: &mut Sink) -> Option<Model> {
             .collect(),
         sections,
         criteria,
-    })
+    };
+    if let Some(loc) = dt_loc.filter(|_| checks.step) {
+        step_above_critical(&model, &loc, sink);
+    }
+    sink.errors.is_empty().then_some(model)
+}
+
+/// E298: a time step DT from the deck above the critical step estimate of the model at
+/// t = 0 (`solver::timestep::estimate`, the estimate the run checks before its first
+/// step). Only the explicit integration without an initial equilibrium is checked here:
+/// the implicit step may exceed the explicit limit, the Runge-Kutta, static and modal
+/// modes do not use DT, and an initial equilibrium moves the model before the first
+/// step (the run checks that pose).
+fn step_above_critical(model: &Model, loc: &Loc, sink: &mut Sink) {
+    let (crate::model::Analysis::Explicit { equilibrium: None }, Some(dt)) =
+        (&model.solution.analysis, model.solution.dt)
+    else {
+        return;
+    };
+    let estimate = crate::solver::timestep::estimate(model).system;
+    if dt > estimate {
+        sink.error(
+            "E298",
+            loc,
+            format!(
+                "DT = {dt:.4e} exceeds the critical step estimate {estimate:.4e} of the model at t = 0: the run would stop before its first step"
+            ),
+            format!("a time step <= {estimate:.4e}, or DT blank for DTFRAC x the estimate"),
+        );
+    }
 }
 
 /// Defines `id` (when the card gave one) as `value`, remembering the line it is defined

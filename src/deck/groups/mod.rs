@@ -18,6 +18,7 @@ mod layouts;
 mod motion;
 mod muscle;
 mod nodes;
+mod records;
 mod requests;
 mod solid3;
 mod solution_mode;
@@ -56,6 +57,8 @@ use crate::model::{Mat3, Units, Vec3};
 pub struct Control {
     pub end_time: Option<f64>,
     pub dt: Option<f64>,
+    /// Where DT is written (for the model-level check of the step, E298).
+    pub dt_loc: Option<Loc>,
     pub dt_fraction: f64,
     pub dt_tolerance: f64,
     pub print: Option<f64>,
@@ -78,7 +81,9 @@ pub struct Primary {
     /// None when a field of the second card was unreadable or the card is missing.
     pub inertia: Option<Mat3>,
     pub inertia_loc: Loc,
+    /// All false when the FIXED code was unreadable (`fixed_read` false).
     pub fixed: [bool; 6],
+    pub fixed_read: bool,
     pub fixed_loc: Loc,
 }
 

@@ -1,9 +1,10 @@
 //! *PRIMARY NODE and *SECONDARY NODE.
 
-use super::super::card::{Field, Section, split};
+use super::super::card::{Card, Field, Section, split};
 use super::super::diagnostic::Sink;
 use super::fields::*;
 use super::layouts::*;
+use super::records::records;
 use super::*;
 use crate::model::{Mat3, Vec3};
 
@@ -13,10 +14,15 @@ pub(super) fn coords(f: &[Field], sink: &mut Sink) -> Option<Vec3> {
     Some(Vec3::new(v[0]?, v[1]?, v[2]?))
 }
 
-pub(super) fn fixed_code(f: &Field, sink: &mut Sink) -> [bool; 6] {
+/// The FIXED code; None when it is unreadable (E119, or a value across the field
+/// boundary), so that no check takes its degrees of freedom for free.
+pub(super) fn fixed_code(f: &Field, sink: &mut Sink) -> Option<[bool; 6]> {
     let mut out = [false; 6];
-    if f.spoiled || f.is_blank() {
-        return out;
+    if f.spoiled {
+        return None;
+    }
+    if f.is_blank() {
+        return Some(out);
     }
     let t = f.text(sink);
     if t.len() != 6 || !t.chars().all(|c| c == '0' || c == '1') {
@@ -26,12 +32,12 @@ pub(super) fn fixed_code(f: &Field, sink: &mut Sink) -> [bool; 6] {
             format!("fixed-DOF code `{t}` is not six digits 0 or 1"),
             "six digits 0/1 for X Y Z RX RY RZ, e.g. 110111, or blank (all free)",
         );
-        return out;
+        return None;
     }
     for (k, c) in t.chars().enumerate() {
         out[k] = c == '1';
     }
-    out
+    Some(out)
 }
 
 pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
@@ -44,7 +50,9 @@ pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             sink,
         );
     }
-    for pair in s.cards.chunks(2) {
+    let layout = |_: &Card, k: usize| if k == 0 { PRIMARY1 } else { PRIMARY2 };
+    for rec in records(&s.cards, 2, layout, G, "node", sink) {
+        let pair = rec.cards;
         let f = split(&pair[0], G, PRIMARY1, false, sink);
         let id = req_id(&f[0], "the node id, an integer >= 1", sink);
         let position = coords(&f[1..4], sink);
@@ -58,7 +66,8 @@ pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             mass_loc: f[4].value_loc(),
             inertia: None,
             inertia_loc: pair[0].loc(1, 60, G, "IXX-IZX"),
-            fixed,
+            fixed: fixed.unwrap_or([false; 6]),
+            fixed_read: fixed.is_some(),
             fixed_loc: f[5].loc.clone(),
         };
         match pair.get(1) {
@@ -66,8 +75,9 @@ pub(super) fn primary(s: &Section, raw: &mut Raw, sink: &mut Sink) {
                 &pair[0],
                 G,
                 format!(
-                    "primary node {} has no inertia card (the group ends here)",
-                    id.map(|i| i.to_string()).unwrap_or("?".into())
+                    "primary node {} has no inertia card {}",
+                    id.map(|i| i.to_string()).unwrap_or("?".into()),
+                    rec.short_reason("node")
                 ),
                 "a second card IXX IYY IZZ IXY IYZ IZX after every node card",
                 sink,

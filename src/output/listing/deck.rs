@@ -3,7 +3,7 @@
 use super::super::channels::{Dim, UnitLabels};
 use super::super::num::Sci;
 use super::*;
-use crate::model::{DOF_NAMES, Extrapolation, Model, TimeFunction};
+use crate::model::{Analysis, DOF_NAMES, Extrapolation, Model, TimeFunction};
 use std::fmt::Write as _;
 use std::io::{self, Write};
 
@@ -22,18 +22,34 @@ impl<W: Write> Listing<W> {
         let s = &model.solution;
         writeln!(w)?;
         writeln!(w, "  control and solution (defaults resolved)")?;
-        match s.dt {
-            Some(dt) => item(w, &format!("time step {}", u(l, Dim::Time)), Sci(dt))?,
-            None => item(
+        for (label, value) in s.mode_parameters() {
+            item(w, label, value)?;
+        }
+        let step = format!("time step {}", u(l, Dim::Time));
+        match (&s.analysis, s.dt) {
+            (Analysis::Explicit { .. }, Some(dt)) | (Analysis::Implicit(_), Some(dt)) => {
+                item(w, &step, Sci(dt))?
+            }
+            (Analysis::Explicit { .. }, None) => item(
                 w,
-                &format!("time step {}", u(l, Dim::Time)),
+                &step,
                 format_args!(
                     "blank: {} x critical step estimate",
                     Sci(s.dt_fraction).to_string().trim()
                 ),
             )?,
+            (Analysis::RungeKutta(_), _) => item(
+                w,
+                &step,
+                "chosen by the local error estimate (DT, DTFRAC not used)",
+            )?,
+            (Analysis::Static(_), _) | (Analysis::Modal(_), _) | (Analysis::Implicit(_), None) => {
+                item(w, &step, "not used")?
+            }
         }
-        item(w, "fraction of critical step", Sci(s.dt_fraction))?;
+        if matches!(s.analysis, Analysis::Explicit { .. }) {
+            item(w, "fraction of critical step", Sci(s.dt_fraction))?;
+        }
         item(w, &format!("end time {}", u(l, Dim::Time)), Sci(s.end_time))?;
         item(
             w,
@@ -194,9 +210,14 @@ impl<W: Write> Listing<W> {
             if let Some(p) = &c.shape {
                 writeln!(w, "{}", shape_line(p))?;
             }
-            writeln!(w, "{:>ID_W$}{:>COL_W$}{:>COL_W$}", "point", "x", "y")?;
-            for (k, (x, y)) in c.x.iter().zip(&c.y).enumerate() {
-                writeln!(w, "{:>ID_W$}{}{}", k + 1, Sci(*x), Sci(*y))?;
+            let n = c.x.len();
+            if n <= CURVE_ECHO_POINTS || self.options.echo_curves {
+                writeln!(w, "{:>ID_W$}{:>COL_W$}{:>COL_W$}", "point", "x", "y")?;
+                for (k, (x, y)) in c.x.iter().zip(&c.y).enumerate() {
+                    writeln!(w, "{:>ID_W$}{}{}", k + 1, Sci(*x), Sci(*y))?;
+                }
+            } else {
+                write_curve_summary(w, c)?;
             }
         }
 
@@ -339,4 +360,32 @@ fn filter_line(f: &crate::model::CurveFilter) -> String {
         f.cfc,
         Sci(f.seconds_per_unit).to_string().trim()
     )
+}
+
+/// A long curve in five lines: its first and last points and where it is largest and
+/// smallest, with the switch that prints every point.
+fn write_curve_summary(w: &mut impl Write, c: &crate::model::Curve) -> io::Result<()> {
+    let n = c.x.len();
+    let at = |k: usize| (k + 1, c.x[k], c.y[k]);
+    let largest = (0..n)
+        .max_by(|&a, &b| c.y[a].total_cmp(&c.y[b]))
+        .unwrap_or(0);
+    let smallest = (0..n)
+        .min_by(|&a, &b| c.y[a].total_cmp(&c.y[b]))
+        .unwrap_or(0);
+    writeln!(
+        w,
+        "{:>ID_W$}{:>COL_W$}{:>COL_W$}   (summary of {n} points; hsm run --echo-curves lists all)",
+        "point", "x", "y"
+    )?;
+    for (what, k) in [
+        ("first", 0),
+        ("last", n - 1),
+        ("largest y", largest),
+        ("smallest y", smallest),
+    ] {
+        let (p, x, y) = at(k);
+        writeln!(w, "{p:>ID_W$}{}{}   {what}", Sci(x), Sci(y))?;
+    }
+    Ok(())
 }
