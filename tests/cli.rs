@@ -209,6 +209,11 @@ fn with_dt_blank_the_listing_reports_what_set_the_step() {
         .unwrap_or_else(|| panic!("{notes}"));
     let steps: u64 = accuracy.split_whitespace().next().unwrap().parse().unwrap();
     assert!(steps > 1000, "{accuracy}");
+    // The deck as interpreted names both bounds.
+    assert!(
+        listing.contains("the least of 9.00000E-01 x critical step estimate and the accuracy step of DTTOL =  5.00000E-06"),
+        "{listing}"
+    );
     let last = std::fs::read_to_string(out.join("bodies.csv")).unwrap();
     let t: f64 = last
         .lines()

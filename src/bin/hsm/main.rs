@@ -391,8 +391,13 @@ fn summary_text(model: &Model, s: &Summary) -> String {
     let end = e(model.solution.end_time);
     match model.solution.analysis {
         Analysis::Explicit { equilibrium } => {
-            let from = if !ts.from_deck {
-                "DTFRAC x critical estimate".to_string()
+            let tol = model.solution.dt_tolerance;
+            let from = if !ts.from_deck && tol > 0.0 {
+                format!(
+                    "stability bound, DTFRAC x critical estimate; the accuracy bound of DTTOL = {tol:.1e} may lower it"
+                )
+            } else if !ts.from_deck {
+                "DTFRAC x critical estimate; DTTOL = 0: no accuracy bound".to_string()
             } else if ts.used > ts.system && equilibrium.is_none() {
                 format!(
                     "from the deck; ABOVE the critical estimate {} by a factor {:.3}: hsm check reports E298 and the run does not start",
@@ -411,7 +416,12 @@ fn summary_text(model: &Model, s: &Summary) -> String {
                 "time step used",
                 format!("{} [{}] ({from})", e(ts.used), u.time),
             );
-            out += &format!("steps to end time {end}    {}\n", s.steps);
+            let at_least = if !ts.from_deck && tol > 0.0 {
+                " (at least; steps also land on every output instant)"
+            } else {
+                ""
+            };
+            out += &format!("steps to end time {end}    {}{at_least}\n", s.steps);
         }
         Analysis::Implicit(_) => {
             out += &line(

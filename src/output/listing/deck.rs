@@ -33,10 +33,18 @@ impl<W: Write> Listing<W> {
             (Analysis::Explicit { .. }, None) => item(
                 w,
                 &step,
-                format_args!(
-                    "blank: {} x critical step estimate",
-                    Sci(s.dt_fraction).to_string().trim()
-                ),
+                if s.dt_tolerance > 0.0 {
+                    format!(
+                        "blank: the least of {} x critical step estimate and the accuracy step of DTTOL ={}",
+                        Sci(s.dt_fraction).to_string().trim(),
+                        Sci(s.dt_tolerance)
+                    )
+                } else {
+                    format!(
+                        "blank: {} x critical step estimate (DTTOL = 0)",
+                        Sci(s.dt_fraction).to_string().trim()
+                    )
+                },
             )?,
             (Analysis::RungeKutta(_), _) => item(
                 w,
