@@ -289,3 +289,34 @@ fn energy_balance_error_beyond_one_percent_is_warned() {
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// Every shipped DRI deck with its DT blanked, run as `hsm run` runs it (outputs at the
+/// deck's DTOUT): the DRI read from springs.csv as a user would, within 0.1 % of its
+/// published value (the issue: 18.69 for 20.885 before). The seated deck's DRI counts
+/// the compression beyond its sag m g / k.
+#[test]
+fn every_shipped_dri_deck_with_dt_blank_within_a_thousandth() {
+    let step = hsm::analytic::dri_step(10.0, 0.224);
+    for (name, published, sag) in [
+        ("dri_step.hsm", step, 0.0),
+        ("dri_halfsine_10g_100ms.hsm", 13.372, 0.0),
+        ("dri_halfsine_20g_50ms.hsm", 20.885, 0.0),
+        ("dri_halfsine_15g_200ms.hsm", 17.656, 0.0),
+        ("dri_halfsine_20g_50ms_exact.hsm", 20.885, 0.0),
+        ("dri_seated_1g.hsm", step, 9.80665 / (52.9 * 52.9)),
+    ] {
+        let mut model = deck(name);
+        model.solution.dt = None;
+        let (report, dir) = run_into(&model, name.trim_end_matches(".hsm"));
+        let e = &columns(&dir.join("springs.csv"), &["S1.elongation [m]"])[0];
+        let compression = -e.iter().fold(f64::INFINITY, |m, x| m.min(*x)) - sag;
+        let dri = 52.9 * 52.9 * compression / 9.80665;
+        let rel = (dri / published - 1.0).abs();
+        eprintln!(
+            "{name}: DRI {dri:.5} against {published:.5} ({rel:.1e}), {} steps",
+            report.state.step
+        );
+        assert!(rel < 1e-3, "{name}: {dri} against {published}");
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
