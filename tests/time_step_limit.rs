@@ -72,8 +72,9 @@ fn hexapod_chain_needs_the_re_estimate_and_reaches_the_reference_with_it() {
     assert!(at_090 > 2.0 * reference);
     // With DT blank and the stability bound alone (DTTOL = 0), the run follows the
     // estimate on the deformed geometry: the peer reference at t = 0.25 s (MuJoCo RK4,
-    // tests/reference) is head x = -1.7720991 m, head rotation 7.4310527 rad. (The
-    // steps land on the 500 output instants, so a step just under 5e-4 takes two.)
+    // tests/reference) is head x = -1.7720991 m, head rotation 7.4310527 rad. The
+    // followed step, 0.9 of an estimate of 5.6e-4 or more, stays above DTOUT = 5e-4, on whose 500
+    // instants the steps land: at most one step per output interval.
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("decks/chain_n8.hsm");
     let mut model = read_file(&path).unwrap().model;
     model.solution.dt = None;
@@ -84,7 +85,7 @@ fn hexapod_chain_needs_the_re_estimate_and_reaches_the_reference_with_it() {
         "chain_n8.hsm, DT blank: {} steps, {} step changes; head x {:.6}, rotation {:.6}",
         report.state.step, report.step_control.changes, head.position.x, head.planar_angles[1]
     );
-    assert!(report.step_control.changes >= 1 && report.state.step < 1000);
+    assert!(report.step_control.changes >= 1 && report.state.step <= 500);
     assert!((head.position.x + 1.7720991).abs() < 1e-3);
     assert!((head.planar_angles[1] - 7.4310527).abs() < 1e-2);
 }
