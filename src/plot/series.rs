@@ -205,7 +205,53 @@ pub const RESULT_FILES: [&str; 6] = [
 
 /// A channel of a run: `run` is a result folder (its CSV files are searched) or one
 /// CSV file. Returns the series, its unit and the time unit.
+///
+/// `A-B` names the difference of two channels of the run (both in the same unit and
+/// on the same time samples), e.g. `B10.dx-B8.dx`: the head's displacement relative
+/// to T1. No channel name holds a `-`, so the name is never ambiguous.
 pub fn run_channel(run: &Path, channel: &str) -> Result<(Series, String, String), PlotError> {
+    match channel.split_once('-') {
+        Some((a, b)) => channel_difference(run, channel, a.trim(), b.trim()),
+        None => single_channel(run, channel),
+    }
+}
+
+/// `a - b` of two channels of one run, sample by sample.
+fn channel_difference(
+    run: &Path,
+    name: &str,
+    a: &str,
+    b: &str,
+) -> Result<(Series, String, String), PlotError> {
+    let fault = |what: String| {
+        PlotError::Request(format!(
+            "{}: channel {name}: {what} (a difference is CHANNEL-CHANNEL, e.g. B10.dx-B8.dx)",
+            run.display()
+        ))
+    };
+    if a.is_empty() || b.is_empty() || b.contains('-') {
+        return Err(fault("expected exactly two channel names".into()));
+    }
+    let (sa, ua, ta) = single_channel(run, a)?;
+    let (sb, ub, _) = single_channel(run, b)?;
+    if ua != ub {
+        return Err(fault(format!("{a} is in [{ua}] but {b} in [{ub}]")));
+    }
+    if sa.t != sb.t {
+        return Err(fault(format!(
+            "{a} and {b} are not on the same time samples (they come from files written at different intervals)"
+        )));
+    }
+    let y = sa.y.iter().zip(&sb.y).map(|(p, q)| p - q).collect();
+    let series = Series {
+        label: name.to_string(),
+        t: sa.t,
+        y,
+    };
+    Ok((series, ua, ta))
+}
+
+fn single_channel(run: &Path, channel: &str) -> Result<(Series, String, String), PlotError> {
     let files: Vec<PathBuf> = if run.is_dir() {
         RESULT_FILES
             .iter()
@@ -365,6 +411,27 @@ mod tests {
             e.contains("bodies.csv") && e.contains("B1.x (column 2)"),
             "{e}"
         );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    /// `A-B` is the difference of two channels, sample by sample; a unit mismatch and
+    /// a missing operand are errors that name the channel.
+    #[test]
+    fn run_channel_difference_of_two_channels() {
+        let dir = std::env::temp_dir().join(format!("hsm-series-diff-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        std::fs::write(
+            dir.join("bodies.csv"),
+            "t [s],B10.dx [m],B8.dx [m],B8.ry [rad]\n0,0,0,0\n0.1,0.25,-1.5,0.5\n",
+        )
+        .unwrap();
+        let (s, unit, _) = run_channel(&dir, "B10.dx-B8.dx").unwrap();
+        assert_eq!((s.y, unit.as_str()), (vec![0.0, 1.75], "m"));
+        assert_eq!(s.label, "B10.dx-B8.dx");
+        let e = run_channel(&dir, "B10.dx-B8.ry").unwrap_err().to_string();
+        assert!(e.contains("[m]") && e.contains("[rad]"), "{e}");
+        let e = run_channel(&dir, "B10.dx-").unwrap_err().to_string();
+        assert!(e.contains("two channel names"), "{e}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }
