@@ -320,3 +320,37 @@ fn every_shipped_dri_deck_with_dt_blank_within_a_thousandth() {
         let _ = std::fs::remove_dir_all(dir);
     }
 }
+
+/// Regression (the NBDL decks' T1 rotation, a measured displacement table, took 344 264
+/// steps down to 2.8e-8 s where 11 000 were stable and accurate): a displacement given
+/// as a table has a corner at each point, where its finite-difference acceleration is
+/// an impulse and the dampers on the driven body jump; no step resolves either, and the
+/// accuracy bound chased them. tests/decks/base_displacement_table.hsm with DT blank:
+/// the accuracy bound alone for omega = 100 rad/s at DTTOL = 5e-6 is
+/// sqrt(24 TOL) / omega = 1.1e-4 s, about 1 800 steps over 0.2 s; it takes 3 916 (each
+/// of the ten corners still costs steps: a jump is cut to 4 times the change three
+/// steps before, not to nothing). Asserted: fewer than 5 000 steps (it took 44 516),
+/// and the mass's motion within 1e-4 of its peak of a run at DT = 1e-6 s.
+#[test]
+fn displacement_table_does_not_shrink_the_step_without_end() {
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/decks/base_displacement_table.hsm");
+    let mut model = read_file(&path).unwrap_or_else(|e| panic!("{e}")).model;
+    let (report, dir) = run_into(&model, "table_blank");
+    let blank = columns(&dir.join("bodies.csv"), &["B2.dz [m]"]);
+    let _ = std::fs::remove_dir_all(dir);
+    model.solution.dt = Some(1e-6);
+    let (_, dir) = run_into(&model, "table_fine");
+    let fine = columns(&dir.join("bodies.csv"), &["B2.dz [m]"]);
+    let _ = std::fs::remove_dir_all(dir);
+    let steps = report.state.step;
+    let peak = fine[0].iter().fold(0.0f64, |m, y| m.max(y.abs()));
+    let worst = blank[0]
+        .iter()
+        .zip(&fine[0])
+        .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()));
+    eprintln!("DT blank: {steps} steps; largest difference {worst:.3e} m of a peak {peak:.4} m");
+    assert!(peak > 0.01, "peak {peak}");
+    assert!(steps < 5000, "{steps} steps");
+    assert!(worst < 1e-4 * peak, "{worst} against {peak}");
+}

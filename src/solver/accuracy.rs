@@ -28,6 +28,13 @@ pub struct ResponseRate {
     /// Bodies whose translations are prescribed (by a pulse): the response is measured
     /// relative to their mean acceleration.
     driven: Vec<usize>,
+    /// Per body, (translation, rotation) moved by a prescribed displacement or velocity:
+    /// their acceleration is a finite difference of the imposed motion, an impulse at
+    /// each corner of a tabulated curve that no step resolves (the step realises the
+    /// motion exactly), so it is left out of the rate.
+    kinematic: Vec<[bool; 2]>,
+    /// The largest changes of the three previous steps, latest first (see `observe`).
+    last_changes: [f64; 3],
 }
 
 impl ResponseRate {
@@ -61,6 +68,18 @@ impl ResponseRate {
                         .any(|p| p.body == b && p.dof < 3 && p.kind == MotionKind::Acceleration)
                 })
                 .collect(),
+            kinematic: (0..nb)
+                .map(|b| {
+                    let moved = |rot: bool| {
+                        model.prescribed.iter().any(|p| {
+                            p.body == b && (p.dof >= 3) == rot && p.kind != MotionKind::Acceleration
+                        })
+                    };
+                    [moved(false), moved(true)]
+                })
+                .collect(),
+            // No history yet: nothing is taken for a jump.
+            last_changes: [f64::INFINITY; 3],
         };
         r.observe(cd, 0.0);
         r
@@ -84,16 +103,32 @@ impl ResponseRate {
             self.driven.iter().map(|&b| a_now[b]).sum::<Vec3>() / self.driven.len() as f64
         };
         for b in 0..a_now.len() {
+            let [kin_a, kin_w] = self.kinematic[b];
             let alpha = self.length * cd.moment_acceleration(b);
             let a = a_now[b] - reference;
-            let da = (a - a_then[b]).norm();
-            let dw = (alpha - alpha_then[b]).norm();
-            change = change.max(da).max(dw);
-            peak = peak.max(a.norm()).max(alpha.norm());
+            if !kin_a {
+                change = change.max((a - a_then[b]).norm());
+                peak = peak.max(a.norm());
+            }
+            if !kin_w {
+                change = change.max((alpha - alpha_then[b]).norm());
+                peak = peak.max(alpha.norm());
+            }
             a_then[b] = a;
             alpha_then[b] = alpha;
         }
         self.peak = peak;
+        // A smooth response changes alike over consecutive steps; a jump of the
+        // acceleration (a damper meeting the corner of a prescribed displacement, whose
+        // velocity the central difference spreads over the two steps beside it; a load
+        // switched on) shows in one or two steps only, and a smaller step would not make
+        // it smaller: the estimate e = dt^2 / 6 |delta a| would then shrink the step
+        // without end. So a change is counted at most JUMP times the change three steps
+        // before: a smooth response grows far less over three steps, a jump is cut.
+        const JUMP: f64 = 4.0;
+        let [p1, p2, p3] = self.last_changes;
+        self.last_changes = [change, p1, p2];
+        let change = change.min(JUMP * p3);
         let rate = if dt > 0.0 && peak > 0.0 {
             change / (dt * peak)
         } else {
@@ -105,6 +140,7 @@ impl ResponseRate {
         // turning point.
         let decayed = self.held * (-dt * self.held / std::f64::consts::TAU).exp();
         self.held = rate.max(decayed);
+
         self.held
     }
 }
