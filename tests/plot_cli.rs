@@ -165,10 +165,12 @@ fn a_missing_channel_and_a_bad_size_are_explained() {
     assert!(!ok);
     assert!(se.contains("no channel B99.az in bodies.csv"), "{se}");
     let hsp = out.join("dri_step.hsp");
-    let (ok, _, se) = plot(&["config", hsp.to_str().unwrap(), "-o", "/nonexistent/a.png"]);
+    // A folder that cannot be created: its parent is a file.
+    let blocked = out.join("dri_step.lst").join("sub").join("a.png");
+    let (ok, _, se) = plot(&["config", hsp.to_str().unwrap(), "-o", blocked.to_str().unwrap()]);
     assert!(!ok);
     assert!(
-        se.contains("/nonexistent/a.png: the folder /nonexistent does not exist"),
+        se.contains("a.png: cannot create the folder") && se.contains("dri_step.lst/sub"),
         "{se}"
     );
     let (ok, _, se) = plot(&["config", "x.hsp", "--size", "800by600"]);

@@ -6,6 +6,7 @@
 
 mod plot_common;
 use hsm::model::Vec3;
+use hsm::plot::scene::Camera;
 use hsm::plot::animation::{Animation, chosen_frames, delay_ms};
 use hsm::plot::canvas::Canvas;
 use hsm::plot::paraview::{self, KIND_FAMILY, KIND_OUTLINE};
@@ -129,7 +130,7 @@ fn the_gif_has_one_picture_per_chosen_frame() {
         every: None,
         fps: 5.0,
         ghost: true,
-        follow: None,
+        camera: Camera::Fixed,
     };
     let canvas = Canvas {
         width: 320,

@@ -8,7 +8,7 @@ mod plot_common;
 use hsm::plot::canvas::{self, Canvas};
 use hsm::plot::configuration::{BODY, Extent, Layer, OUTLINE, Panel, PanelGeometry};
 use hsm::plot::font;
-use hsm::plot::scene::Scene;
+use hsm::plot::scene::{Camera, Scene};
 use hsm::plot::sheet::{self, Compare, Sheet};
 use hsm::plot::view::View;
 use plot_common::*;
@@ -56,7 +56,7 @@ fn each_body_centre_is_drawn_where_its_coordinates_put_it() {
         &[View::Side],
         Compare::None,
         0,
-        None,
+        Camera::Fixed,
     )
     .unwrap();
     let (px, g) = render(&s);
@@ -90,7 +90,7 @@ fn the_frame_is_not_blank_and_shows_every_kind_of_item() {
     let plot = plot_file();
     let views = [View::Side, View::Front, View::Top, View::OBLIQUE];
     let s =
-        sheet::configuration(&plot, &outlines(), 0.1, &views, Compare::Superpose, 0, None).unwrap();
+        sheet::configuration(&plot, &outlines(), 0.1, &views, Compare::Superpose, 0, Camera::Fixed).unwrap();
     assert_eq!(s.panels.len(), 4);
     let (px, _) = render(&s);
     let inked = px.inked() as f64 / (CANVAS.width * CANVAS.height) as f64;
@@ -122,6 +122,7 @@ fn single(scene: Scene, extent: Extent) -> Sheet {
             extent: Some(extent),
         }],
         columns: 1,
+        key: vec![],
     }
 }
 
@@ -181,7 +182,7 @@ fn the_png_file_decodes_to_the_pixels_drawn() {
         &[View::Side, View::Top],
         Compare::Beside,
         0,
-        None,
+        Camera::Fixed,
     )
     .unwrap();
     let dir = temp_dir("png");
@@ -213,7 +214,7 @@ fn a_sheet_has_a_panel_per_time_with_one_scale() {
         &[0.0, 0.1],
         &[View::Side, View::Front],
         true,
-        None,
+        Camera::Fixed,
     )
     .unwrap();
     assert_eq!(s.panels.len(), 4);
@@ -235,7 +236,7 @@ fn a_sheet_has_a_panel_per_time_with_one_scale() {
     // Panels of one view show the same extent: the motion reads against fixed axes.
     assert_eq!(g[0].shown, g[1].shown);
     // A time outside the run is refused with the run's span.
-    let e = sheet::sheet(&plot, &outlines(), &[0.5], &[View::Side], true, None).unwrap_err();
+    let e = sheet::sheet(&plot, &outlines(), &[0.5], &[View::Side], true, Camera::Fixed).unwrap_err();
     assert!(
         e.to_string()
             .contains("outside the run's frames (0 to 0.1 s)"),
@@ -271,6 +272,7 @@ fn the_oblique_view_draws_far_lines_fainter() {
             extent: None,
         }],
         columns: 1,
+        key: vec![],
     };
     let (px, g) = render(&s);
     let g = g[0];

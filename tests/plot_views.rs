@@ -23,7 +23,8 @@ fn side_front_and_top_views_are_the_closed_forms() {
     let t = View::Top.projection();
     assert_eq!(t.page(&p), (0.3, -0.2));
     assert_eq!(t.depth(&p), -0.7);
-    assert!(!s.depth_cue && !f.depth_cue && !t.depth_cue);
+    // Every view fades far lines (issue 17: the front view of the neck was a tangle).
+    assert!(s.depth_cue && f.depth_cue && t.depth_cue);
     assert!(View::OBLIQUE.projection().depth_cue);
 }
 

@@ -12,10 +12,12 @@ use hsm::plot::history::{Corner, Peaks};
 use hsm::plot::outline::{self, Outlines};
 use hsm::plot::overlay::{self, CorridorSpec, HistorySpec, Scaling};
 use hsm::plot::sheet::{self, Compare, time_label};
+use hsm::plot::scene::Camera;
 use hsm::plot::view::View;
 use hsm::plot::{PlotError, paraview};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 #[derive(Parser)]
 #[command(
@@ -26,6 +28,25 @@ use std::process::ExitCode;
 struct Cli {
     #[command(subcommand)]
     command: Command,
+    /// Print no summary lines (files written, outlines read); results (ratings),
+    /// warnings and errors are still printed.
+    #[arg(short, long, global = true)]
+    quiet: bool,
+}
+
+/// Set once from `--quiet` before any command runs.
+static QUIET: AtomicBool = AtomicBool::new(false);
+
+/// A summary line on stdout, unless `--quiet`.
+fn say(line: &str) {
+    if !QUIET.load(Ordering::Relaxed) {
+        println!("{line}");
+    }
+}
+
+/// A warning on stderr (always: it is a diagnostic).
+fn warn(line: &str) {
+    eprintln!("hsm-plot: warning: {line}");
 }
 
 #[derive(Args)]
@@ -53,9 +74,23 @@ struct Model {
     #[arg(long)]
     no_outlines: bool,
     /// Draw the model as seen from a camera moving with this body's centre of
-    /// gravity (e.g. the sled-driven T1), not in the global frame.
-    #[arg(long)]
+    /// gravity (e.g. the sled-driven T1). Default: the camera moves with the mean of
+    /// the bodies' centres, so the model stays in the frame.
+    #[arg(long, conflicts_with = "fixed")]
     follow: Option<u32>,
+    /// A camera fixed in the lab (global axes): the model's whole travel is shown.
+    #[arg(long)]
+    fixed: bool,
+}
+
+impl Model {
+    fn camera(&self) -> Camera {
+        match (self.follow, self.fixed) {
+            (Some(id), _) => Camera::Body(id),
+            (None, true) => Camera::Fixed,
+            (None, false) => Camera::Centre,
+        }
+    }
 }
 
 #[derive(Subcommand)]
@@ -64,7 +99,8 @@ enum Command {
     Config {
         #[command(flatten)]
         model: Model,
-        /// Model time of the frame (nearest frame). Default: the last frame.
+        /// Model time of the frame (nearest frame). Default: the frame where the model
+        /// is farthest from its undeformed configuration (as the camera sees it).
         #[arg(short, long)]
         time: Option<f64>,
         /// Views: side, front, top, oblique, oblique:<azimuth>:<elevation> (degrees).
@@ -265,6 +301,7 @@ fn canvas(size: Option<(u32, u32)>, dpi: f64, default: (u32, u32)) -> Canvas {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    QUIET.store(cli.quiet, Ordering::Relaxed);
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
@@ -278,15 +315,23 @@ fn load(m: &Model) -> Result<(PlotFile, Outlines), PlotError> {
     let plot = read_plot_file(&m.plot)?;
     let path = if m.no_outlines {
         None
+    } else if let Some(p) = &m.outlines {
+        Some(p.clone())
     } else {
-        m.outlines
-            .clone()
-            .or_else(|| outline::find_for(&m.plot, &plot.source))
+        let found = outline::search(&m.plot, &plot.source);
+        if found.found.is_none() && !found.deck_found && !plot.source.is_empty() {
+            warn(&format!(
+                "{}: the deck {} it was run from is not found (from here or beside the plot file), so its bone outlines, if it has any, are not drawn; give --outlines FILE, or --no-outlines",
+                m.plot.display(),
+                plot.source
+            ));
+        }
+        found.found
     };
     let outlines = match path {
         Some(p) => {
             let o = Outlines::read(&p)?;
-            println!("outlines: {}", p.display());
+            say(&format!("outlines: {}", p.display()));
             o
         }
         None => Outlines::default(),
@@ -303,7 +348,7 @@ fn beside(plot: &Path, suffix: &str) -> PathBuf {
 }
 
 fn wrote(path: &Path) {
-    println!("wrote {}", path.display());
+    say(&format!("wrote {}", path.display()));
 }
 
 fn run(command: Command) -> Result<(), PlotError> {
@@ -319,10 +364,17 @@ fn run(command: Command) -> Result<(), PlotError> {
             let (plot, outlines) = load(&model)?;
             let t = match time {
                 Some(t) => t,
-                None => plot.frames.last().map(|f| f.time).unwrap_or(0.0),
+                None => sheet::farthest_frame(&plot, model.camera())?.time,
             };
-            let s =
-                sheet::configuration(&plot, &outlines, t, &views, compare, columns, model.follow)?;
+            let s = sheet::configuration(
+                &plot,
+                &outlines,
+                t,
+                &views,
+                compare,
+                columns,
+                model.camera(),
+            )?;
             let frame_t = sheet::frame_at(&plot, t)?.time;
             let out = picture.output.unwrap_or_else(|| {
                 beside(
@@ -348,7 +400,14 @@ fn run(command: Command) -> Result<(), PlotError> {
             } else {
                 times
             };
-            let s = sheet::sheet(&plot, &outlines, &times, &views, !no_ghost, model.follow)?;
+            let s = sheet::sheet(
+                &plot,
+                &outlines,
+                &times,
+                &views,
+                !no_ghost,
+                model.camera(),
+            )?;
             let out = picture
                 .output
                 .unwrap_or_else(|| beside(&model.plot, "_sheet.png"));
@@ -382,11 +441,11 @@ fn run(command: Command) -> Result<(), PlotError> {
                 every,
                 fps,
                 ghost: !no_ghost,
-                follow: model.follow,
+                camera: model.camera(),
             };
             let c = canvas(size, dpi, (420 * views.len().max(1) as u32, 520));
             let n = a.save(&plot, &outlines, &out, &c)?;
-            println!("{n} pictures at {fps} per second");
+            say(&format!("{n} pictures at {fps} per second"));
             wrote(&out);
         }
         Command::History(h) => history(*h)?,
@@ -399,7 +458,10 @@ fn run(command: Command) -> Result<(), PlotError> {
         } => {
             let plot = read_plot_file(&path)?;
             if plot.plots.is_empty() {
-                println!("{}: the deck asks for no plots (*PLOT)", path.display());
+                warn(&format!(
+                    "{}: the deck asks for no plots (*PLOT)",
+                    path.display()
+                ));
             }
             // A plot file named without a folder has the parent "", which is no folder.
             let run = match path.parent() {
@@ -421,7 +483,7 @@ fn run(command: Command) -> Result<(), PlotError> {
                 .map_or("hsm".into(), |s| s.to_string_lossy().into_owned());
             let dir = output.unwrap_or_else(|| beside(&model.plot, "_paraview"));
             let pvd = paraview::export(&plot, &outlines, &dir, &stem)?;
-            println!("{} frames", plot.frames.len());
+            say(&format!("{} frames", plot.frames.len()));
             wrote(&pvd);
         }
     }

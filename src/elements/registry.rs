@@ -62,7 +62,9 @@ pub struct FamilyInfo {
     pub prefix: &'static str,
     /// What `hsm check` counts ("beams"; a surface's elements are its contact pairs).
     pub counted: &'static str,
-    /// Colour of its lines in `hsm-plot`'s pictures (red, green, blue).
+    /// Colour of its lines in `hsm-plot`'s pictures (red, green, blue): the
+    /// colour-blind-safe palette of Okabe and Ito (Color Universal Design, 2008) for
+    /// the common families, Paul Tol's muted scheme for the rest (docs/plotting.md).
     pub colour: [u8; 3],
     /// Its records in the plot file.
     pub plot: PlotRecords,
@@ -144,7 +146,7 @@ impl FamilyKind {
                 "spring",
                 "S",
                 "springs",
-                [60, 100, 180],
+                [86, 180, 233],
                 SPRING_RECORDS,
                 Evaluation::OwnLoop
             ),
@@ -153,7 +155,7 @@ impl FamilyKind {
                 "beam",
                 "BM",
                 "beams",
-                [230, 120, 20],
+                [230, 159, 0],
                 ELEMENT_RECORDS,
                 family!(beam::BeamFamily)
             ),
@@ -162,7 +164,7 @@ impl FamilyKind {
                 "spring6",
                 "CS",
                 "coupled springs",
-                [140, 60, 170],
+                [204, 121, 167],
                 ELEMENT_RECORDS,
                 family!(coupled_spring::CoupledSpringFamily)
             ),
@@ -171,7 +173,7 @@ impl FamilyKind {
                 "disc",
                 "DS",
                 "discs",
-                [150, 100, 40],
+                [0, 158, 115],
                 ELEMENT_RECORDS,
                 family!(disc::DiscFamily)
             ),
@@ -180,7 +182,7 @@ impl FamilyKind {
                 "solid3",
                 "VL",
                 "viscoelastic links",
-                [0, 150, 150],
+                [153, 153, 51],
                 ELEMENT_RECORDS,
                 family!(viscoelastic_link::ViscoelasticLinkFamily)
             ),
@@ -189,7 +191,7 @@ impl FamilyKind {
                 "muscle",
                 "MU",
                 "muscles",
-                [160, 30, 80],
+                [136, 34, 85],
                 ELEMENT_RECORDS,
                 family!(muscle::MuscleFamily)
             ),
@@ -198,7 +200,7 @@ impl FamilyKind {
                 "hydrodynamic",
                 "HY",
                 "hydrodynamic elements",
-                [30, 110, 220],
+                [51, 34, 136],
                 ELEMENT_RECORDS,
                 family!(hydrodynamic::HydrodynamicFamily)
             ),
@@ -207,7 +209,7 @@ impl FamilyKind {
                 "surface",
                 "SF",
                 "contact pairs",
-                [90, 110, 130],
+                [110, 110, 110],
                 ELEMENT_RECORDS,
                 family!(surface::SurfaceFamily)
             ),
@@ -216,7 +218,7 @@ impl FamilyKind {
                 "joint",
                 "JT",
                 "joints",
-                [200, 40, 40],
+                [68, 170, 153],
                 ELEMENT_RECORDS,
                 family!(joint::JointFamily)
             ),
@@ -225,7 +227,7 @@ impl FamilyKind {
                 "actuator",
                 "AC",
                 "actuators",
-                [60, 150, 60],
+                [117, 112, 179],
                 ELEMENT_RECORDS,
                 family!(actuator::ActuatorFamily)
             ),

@@ -7,9 +7,10 @@ use super::canvas::{Canvas, text_of};
 use super::configuration::{Layer, Panel};
 use super::error::PlotError;
 use super::font;
+use super::text::CrispText;
 use super::outline::Outlines;
-use super::scene::Scene;
-use super::sheet::{Sheet, follow_note, share_extents, time_label, title};
+use super::scene::{Camera, Scene};
+use super::sheet::{Sheet, share_extents, title};
 use super::view::View;
 use crate::output::plotfile::PlotFile;
 use plotters::prelude::*;
@@ -25,8 +26,8 @@ pub struct Animation {
     pub fps: f64,
     /// Draw the undeformed configuration in grey under each picture.
     pub ghost: bool,
-    /// Seen from a camera moving with this body's centre of gravity.
-    pub follow: Option<u32>,
+    /// Where the pictures are seen from.
+    pub camera: Camera,
 }
 
 /// Indices of the frames shown: the first, then every `stride`-th, where `stride` is
@@ -47,6 +48,20 @@ pub fn chosen_frames(plot: &PlotFile, every: Option<f64>) -> Vec<usize> {
     (0..n).step_by(stride).collect()
 }
 
+/// Decimals of the time stamp: enough to tell two successive pictures apart.
+pub fn stamp_decimals(plot: &PlotFile, every: Option<f64>) -> usize {
+    let frames = chosen_frames(plot, every);
+    let step = match frames[..] {
+        [a, b, ..] => plot.frames[b].time - plot.frames[a].time,
+        _ => 0.0,
+    };
+    if step > 0.0 && step.is_finite() {
+        (-(step.log10() - 1e-9).floor()).clamp(0.0, 9.0) as usize
+    } else {
+        0
+    }
+}
+
 /// GIF frame delay in milliseconds for `fps` pictures a second (GIF counts in
 /// hundredths of a second, so the delay is rounded to 10 ms).
 pub fn delay_ms(fps: f64) -> u32 {
@@ -65,7 +80,7 @@ impl Animation {
         extents: &[super::configuration::Extent],
     ) -> Result<Sheet, PlotError> {
         let f = &plot.frames[frame];
-        let scene = Scene::following(plot, f, outlines, self.follow).map_err(PlotError::Request)?;
+        let scene = Scene::following(plot, f, outlines, self.camera).map_err(PlotError::Request)?;
         let panels = self
             .views
             .iter()
@@ -79,22 +94,30 @@ impl Animation {
                 Panel {
                     view: *v,
                     layers,
-                    caption: format!("{} view", v.short_name()),
+                    caption: format!(
+                        "{} view{}: {}",
+                        v.short_name(),
+                        self.camera.short_note(),
+                        title(plot)
+                    ),
                     extent: Some(*e),
                 }
             })
             .collect();
+        // The time stamp is the title, large, with as many decimals as the spacing
+        // of the pictures needs (so it does not jitter); the deck's title and the
+        // camera go into the captions, which shrink to fit.
         Ok(Sheet {
             title: format!(
-                "{}, t = {} {}{}",
-                title(plot),
-                time_label(f.time),
-                plot.units.time,
-                follow_note(self.follow)
+                "t = {:.*} {}",
+                stamp_decimals(plot, self.every),
+                f.time,
+                plot.units.time
             ),
             unit: plot.units.length.clone(),
             panels,
             columns: self.views.len(),
+            key: vec![],
         })
     }
 
@@ -122,7 +145,7 @@ impl Animation {
                     layers: vec![
                         (undeformed.clone(), Layer::Ghost),
                         (
-                            Scene::following(plot, &plot.frames[i], outlines, self.follow)
+                            Scene::following(plot, &plot.frames[i], outlines, self.camera)
                                 .map_err(PlotError::Request)?,
                             Layer::Model,
                         ),
@@ -142,10 +165,12 @@ impl Animation {
             file: path.to_path_buf(),
             message,
         };
-        let root = BitMapBackend::gif(path, (canvas.width, canvas.height), delay_ms(self.fps))
-            .map_err(text_of)
-            .map_err(fail)?
-            .into_drawing_area();
+        let root = CrispText(
+            BitMapBackend::gif(path, (canvas.width, canvas.height), delay_ms(self.fps))
+                .map_err(text_of)
+                .map_err(fail)?,
+        )
+        .into_drawing_area();
         for &i in &frames {
             root.fill(&WHITE).map_err(text_of).map_err(fail)?;
             let sheet = self.picture(plot, outlines, &undeformed, i, &extents)?;

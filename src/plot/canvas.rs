@@ -4,6 +4,7 @@
 
 use super::error::PlotError;
 use super::font;
+use super::text::CrispText;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -99,14 +100,18 @@ pub fn file_kind(path: &Path) -> Result<FileKind, PlotError> {
     }
 }
 
-/// A picture's folder must exist (the backends' own error would not say which).
+/// Creates a picture's folder when it does not exist (as `hsm run -o` does).
 pub fn check_folder(path: &Path) -> Result<(), PlotError> {
     match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => Err(PlotError::Request(format!(
-            "{}: the folder {} does not exist",
-            path.display(),
-            d.display()
-        ))),
+        Some(d) if !d.as_os_str().is_empty() && !d.is_dir() => {
+            std::fs::create_dir_all(d).map_err(|e| {
+                PlotError::Request(format!(
+                    "{}: cannot create the folder {}: {e}",
+                    path.display(),
+                    d.display()
+                ))
+            })
+        }
         _ => Ok(()),
     }
 }
@@ -122,7 +127,7 @@ pub fn save(picture: &impl Picture, path: &Path, canvas: &Canvas) -> Result<(), 
     };
     match file_kind(path)? {
         FileKind::Png => {
-            let root = BitMapBackend::new(path, size).into_drawing_area();
+            let root = CrispText(BitMapBackend::new(path, size)).into_drawing_area();
             root.fill(&WHITE).map_err(text_of).map_err(fail)?;
             picture.draw(&root, canvas).map_err(fail)?;
             root.present().map_err(text_of).map_err(fail)
@@ -146,8 +151,11 @@ pub fn render_rgb(picture: &impl Picture, canvas: &Canvas) -> Result<Vec<u8>, Pl
     font::ensure_registered();
     let mut buf = vec![0u8; canvas.width as usize * canvas.height as usize * 3];
     {
-        let root =
-            BitMapBackend::with_buffer(&mut buf, (canvas.width, canvas.height)).into_drawing_area();
+        let root = CrispText(BitMapBackend::with_buffer(
+            &mut buf,
+            (canvas.width, canvas.height),
+        ))
+        .into_drawing_area();
         let fail = PlotError::Request;
         root.fill(&WHITE).map_err(text_of).map_err(fail)?;
         picture.draw(&root, canvas).map_err(fail)?;

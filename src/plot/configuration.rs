@@ -10,9 +10,11 @@ use crate::elements::registry::{ELEMENT_FAMILIES, ELEMENT_FAMILY_COUNT, FamilyKi
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-/// Colour of body centres (unique in the picture, so tests can find them).
-pub const BODY: RGBColor = RGBColor(220, 20, 20);
-pub const NODE: RGBColor = RGBColor(0, 130, 60);
+/// Colour of body centres (unique in the picture, so tests can find them): Okabe-Ito
+/// vermillion.
+pub const BODY: RGBColor = RGBColor(213, 94, 0);
+/// Secondary nodes: Okabe-Ito blue.
+pub const NODE: RGBColor = RGBColor(0, 114, 178);
 pub const SPRING: RGBColor = colour_of(FamilyKind::Spring);
 pub const OUTLINE: RGBColor = RGBColor(25, 25, 25);
 /// Everything of the undeformed configuration when drawn under the deformed one.
@@ -170,14 +172,47 @@ pub fn caption_size(canvas: &Canvas) -> f64 {
     canvas.text(17.0)
 }
 
-/// The area left for a panel's chart under its caption.
+/// The area left for a panel's chart under its caption; a caption wider than the
+/// area is drawn smaller, down to 11 px at 100 dpi, and cut with an ellipsis below
+/// that (text under 11 px does not read).
 pub fn under_caption<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     canvas: &Canvas,
     caption: &str,
 ) -> Result<DrawingArea<DB, Shift>, String> {
-    area.titled(caption, (FAMILY, caption_size(canvas)))
-        .map_err(text_of)
+    let nominal = caption_size(canvas);
+    let smallest = canvas.text(11.0);
+    let room = area.dim_in_pixel().0 as f64 - canvas.text(8.0);
+    let width = |text: &str, size: f64| {
+        area.estimate_text_size(text, &(FAMILY, size).into_text_style(area))
+            .map_or(0.0, |(w, _)| w as f64)
+    };
+    let w = width(caption, nominal);
+    let (text, size) = if w <= room || w == 0.0 {
+        (caption.to_string(), nominal)
+    } else if w * smallest / nominal <= room {
+        (caption.to_string(), nominal * room / w)
+    } else {
+        let mut chars: Vec<char> = caption.chars().collect();
+        let mut text = caption.to_string();
+        while chars.len() > 1 && width(&text, smallest) > room {
+            chars.pop();
+            text = format!("{}...", chars.iter().collect::<String>().trim_end());
+        }
+        (text, smallest)
+    };
+    // The caption's row keeps its nominal height, so that panels line up.
+    let row = area.estimate_text_size("Xg", &(FAMILY, nominal).into_text_style(area))
+        .map_or(0, |(_, h)| h);
+    let pad = (row / 2).min(5) as i32;
+    let style = (FAMILY, size).into_text_style(area).pos(plotters::style::text_anchor::Pos::new(
+        plotters::style::text_anchor::HPos::Center,
+        plotters::style::text_anchor::VPos::Center,
+    ));
+    let (w, _) = area.dim_in_pixel();
+    area.draw(&Text::new(text, (w as i32 / 2, pad + row as i32 / 2), style))
+        .map_err(text_of)?;
+    Ok(area.split_vertically(2 * pad + row as i32).1)
 }
 
 /// The largest scale (pixels per length unit) at which `extent` fits a plotting area.

@@ -1,15 +1,18 @@
 //! The bundled font. Text in every picture uses DejaVu Sans (assets/fonts, Bitstream
-//! Vera licence beside it), compiled into the program and given to plotters through
-//! ab_glyph, so no system font or font library is needed.
+//! Vera licence beside it), compiled into the program: bitmaps draw it with
+//! `text::CrispText` through ab_glyph, and plotters gets it too (for its size
+//! estimates on SVG), so no system font or font library is needed.
 
+use ab_glyph::FontRef;
 use plotters::style::FontStyle;
-use std::sync::Once;
+use std::sync::{Once, OnceLock};
 
 /// The family name the pictures ask for.
 pub const FAMILY: &str = "sans-serif";
 
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 static REGISTER: Once = Once::new();
+static FACE: OnceLock<FontRef<'static>> = OnceLock::new();
 
 /// Registers the font with plotters (once per process; cheap after the first call).
 pub fn ensure_registered() {
@@ -19,4 +22,12 @@ pub fn ensure_registered() {
             panic!("the bundled font assets/fonts/DejaVuSans.ttf does not parse");
         }
     });
+}
+
+/// The bundled face, parsed once.
+pub fn face() -> &'static FontRef<'static> {
+    FACE.get_or_init(|| {
+        FontRef::try_from_slice(FONT)
+            .unwrap_or_else(|_| panic!("the bundled font assets/fonts/DejaVuSans.ttf does not parse"))
+    })
 }

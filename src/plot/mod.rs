@@ -11,6 +11,7 @@ pub mod corridor;
 pub mod error;
 pub mod font;
 pub mod history;
+pub mod key;
 pub mod outline;
 pub mod overlay;
 pub mod paraview;
@@ -18,6 +19,7 @@ pub mod rated;
 pub mod scene;
 pub mod series;
 pub mod sheet;
+pub mod text;
 pub mod view;
 
 pub use canvas::{Canvas, Picture};

@@ -71,21 +71,54 @@ impl Outlines {
 
 /// The outline file of a run: `<deck stem>.outlines` next to the deck named by the
 /// plot file's `source`, the deck's path taken as it is (relative to the working
-/// directory) and then relative to the plot file's folder and its parents.
+/// directory) and then relative to the plot file's folder and its parents; then the
+/// file name alone in the plot file's folder and its parents (a run written with
+/// `-o` elsewhere, or plotted from another directory than it ran in).
 pub fn find_for(plot_file: &Path, source: &str) -> Option<PathBuf> {
+    search(plot_file, source).found
+}
+
+/// What the search for a run's outline file found, and whether it found the deck
+/// itself (when it did not, the run may have outlines that cannot be drawn).
+pub struct Search {
+    pub found: Option<PathBuf>,
+    pub deck_found: bool,
+}
+
+/// `find_for`, also telling whether the deck named by `source` was found.
+pub fn search(plot_file: &Path, source: &str) -> Search {
     if source.is_empty() {
-        return None;
+        return Search {
+            found: None,
+            deck_found: false,
+        };
     }
-    let deck = Path::new(source).with_extension(EXTENSION);
-    let mut candidates = vec![deck.clone()];
+    let deck = Path::new(source);
+    let mut decks = vec![deck.to_path_buf()];
+    let mut dirs = vec![];
+    let mut dir = plot_file.parent();
+    while let Some(d) = dir {
+        dirs.push(if d.as_os_str().is_empty() {
+            Path::new(".")
+        } else {
+            d
+        });
+        dir = d.parent();
+    }
     if deck.is_relative() {
-        let mut dir = plot_file.parent();
-        while let Some(d) = dir {
-            candidates.push(d.join(&deck));
-            dir = d.parent();
-        }
+        decks.extend(dirs.iter().map(|d| d.join(deck)));
     }
-    candidates.into_iter().find(|p| p.is_file())
+    if let Some(name) = deck.file_name() {
+        decks.extend(dirs.iter().map(|d| d.join(name)));
+    }
+    let found = decks
+        .iter()
+        .map(|d| d.with_extension(EXTENSION))
+        .find(|p| p.is_file());
+    Search {
+        deck_found: found.is_some() || decks.iter().any(|d| d.is_file()),
+        found,
+    }
 }
 
 fn read_into(path: &Path, out: &mut Outlines, depth: usize) -> Result<(), PlotError> {

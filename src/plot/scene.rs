@@ -45,6 +45,65 @@ impl EndIndex {
     }
 }
 
+/// Where the pictures are seen from. Pictures move with the model by default: a sled
+/// run carries the neck metres away, and a fixed view of all of it shows a dot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Camera {
+    /// Fixed in the lab (global axes).
+    Fixed,
+    /// Moving with a body's centre of gravity (e.g. the sled-driven T1).
+    Body(u32),
+    /// Moving with the mean of the bodies' centres of gravity (unweighted: the plot
+    /// file has no masses).
+    #[default]
+    Centre,
+}
+
+impl Camera {
+    /// How far the camera has moved at `frame` since t = 0.
+    pub fn displacement(&self, plot: &PlotFile, frame: &PlotFrame) -> Result<Vec3, String> {
+        match *self {
+            Camera::Fixed => Ok(Vec3::zeros()),
+            Camera::Body(id) => {
+                let i = plot
+                    .bodies
+                    .iter()
+                    .position(|b| b.id == id)
+                    .ok_or_else(|| format!("body {id} to follow is not in the plot file"))?;
+                Ok(frame.bodies[i].position - plot.bodies[i].position)
+            }
+            Camera::Centre => {
+                let n = plot.bodies.len().min(frame.bodies.len());
+                if n == 0 {
+                    return Ok(Vec3::zeros());
+                }
+                let sum = (0..n).fold(Vec3::zeros(), |s, i| {
+                    s + frame.bodies[i].position - plot.bodies[i].position
+                });
+                Ok(sum / n as f64)
+            }
+        }
+    }
+
+    /// The note, short, for a caption.
+    pub fn short_note(&self) -> String {
+        match self {
+            Camera::Fixed => String::new(),
+            Camera::Body(id) => format!(" (moving with body {id})"),
+            Camera::Centre => " (moving with the centre)".into(),
+        }
+    }
+
+    /// What a title says about the camera.
+    pub fn note(&self) -> String {
+        match self {
+            Camera::Fixed => String::new(),
+            Camera::Body(id) => format!(" (camera moving with body {id})"),
+            Camera::Centre => " (camera moving with the model's centre)".into(),
+        }
+    }
+}
+
 /// What a line stands for (its colour).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum LineKind {
@@ -116,25 +175,16 @@ impl Scene {
         self
     }
 
-    /// The model in a frame as seen from a camera that moves with body `follow`'s
-    /// centre of gravity (translation only): every point less that body's
-    /// displacement since t = 0. None: the global frame.
+    /// The model in a frame as seen from `camera` (translation only): every point
+    /// less the camera's displacement since t = 0.
     pub fn following(
         plot: &PlotFile,
         frame: &PlotFrame,
         outlines: &Outlines,
-        follow: Option<u32>,
+        camera: Camera,
     ) -> Result<Scene, String> {
         let scene = Scene::of_frame(plot, frame, outlines);
-        let Some(id) = follow else {
-            return Ok(scene);
-        };
-        let i = plot
-            .bodies
-            .iter()
-            .position(|b| b.id == id)
-            .ok_or_else(|| format!("body {id} to follow is not in the plot file"))?;
-        Ok(scene.shifted(plot.bodies[i].position - frame.bodies[i].position))
+        Ok(scene.shifted(-camera.displacement(plot, frame)?))
     }
 
     /// Every point drawn: for bounds.

@@ -7,8 +7,9 @@ use super::configuration::{
     Layer, Panel, PanelGeometry, draw_panel, fit_scale, plotting_size, under_caption,
 };
 use super::error::PlotError;
+use super::key;
 use super::outline::Outlines;
-use super::scene::Scene;
+use super::scene::{Camera, Scene};
 use super::view::View;
 use crate::output::plotfile::{PlotFile, PlotFrame};
 use plotters::coord::Shift;
@@ -44,6 +45,8 @@ pub struct Sheet {
     pub unit: String,
     pub panels: Vec<Panel>,
     pub columns: usize,
+    /// What each colour is, in a row under the panels (none when empty).
+    pub key: Vec<key::Entry>,
 }
 
 impl Picture for Sheet {
@@ -64,6 +67,14 @@ impl Sheet {
         canvas: &Canvas,
     ) -> Result<Vec<PanelGeometry>, String> {
         let area = titled(area, canvas, &self.title, 21.0)?;
+        let area = if self.key.is_empty() {
+            area
+        } else {
+            let h = area.dim_in_pixel().1;
+            let (panels, strip) = area.split_vertically(h.saturating_sub(key::height(canvas)));
+            key::draw(&strip, canvas, &self.key)?;
+            panels
+        };
         let columns = self.columns.clamp(1, self.panels.len().max(1));
         let rows = self.panels.len().div_ceil(columns).max(1);
         let cells = area.split_evenly((rows, columns));
@@ -148,6 +159,37 @@ pub fn frame_at(plot: &PlotFile, t: f64) -> Result<&PlotFrame, PlotError> {
         .unwrap_or(first))
 }
 
+/// The frame in which the model, as `camera` sees it, is farthest from its undeformed
+/// configuration: the largest distance of a body centre or secondary node from its
+/// t = 0 position, less the camera's displacement. The earliest such frame; the last
+/// frame when nothing moves. (The last frame of a mode shape's period is the
+/// undeformed shape again, and would show nothing.)
+pub fn farthest_frame(plot: &PlotFile, camera: Camera) -> Result<&PlotFrame, PlotError> {
+    let last = plot
+        .frames
+        .last()
+        .ok_or_else(|| PlotError::Request("the plot file has no frames".into()))?;
+    let mut best = (last, 0.0);
+    for f in &plot.frames {
+        let d = camera.displacement(plot, f).map_err(PlotError::Request)?;
+        let bodies = f
+            .bodies
+            .iter()
+            .zip(&plot.bodies)
+            .map(|(b, b0)| (b.position - d - b0.position).norm());
+        let nodes = f
+            .nodes
+            .iter()
+            .zip(&plot.nodes)
+            .map(|(n, n0)| (n - d - n0.position).norm());
+        let far = bodies.chain(nodes).fold(0.0, f64::max);
+        if far > best.1 * (1.0 + 1e-12) && far > 0.0 {
+            best = (f, far);
+        }
+    }
+    Ok(best.0)
+}
+
 /// `count` times spread evenly over the run's frames, first and last included (the last
 /// alone for a count of 1).
 pub fn spread_times(plot: &PlotFile, count: usize) -> Vec<f64> {
@@ -170,17 +212,9 @@ pub fn title(plot: &PlotFile) -> String {
     }
 }
 
-/// What a title adds when the camera moves with a body.
-pub fn follow_note(follow: Option<u32>) -> String {
-    match follow {
-        Some(id) => format!(" (camera moving with body {id})"),
-        None => String::new(),
-    }
-}
-
 /// The model at time `t` in each of `views`, with the undeformed configuration as
 /// `compare` says; panels laid out in at most `columns` columns (0: automatic); seen
-/// from a camera moving with body `follow` when given.
+/// from `camera`.
 pub fn configuration(
     plot: &PlotFile,
     outlines: &Outlines,
@@ -188,10 +222,10 @@ pub fn configuration(
     views: &[View],
     compare: Compare,
     columns: usize,
-    follow: Option<u32>,
+    camera: Camera,
 ) -> Result<Sheet, PlotError> {
     let frame = frame_at(plot, t)?;
-    let deformed = Scene::following(plot, frame, outlines, follow).map_err(PlotError::Request)?;
+    let deformed = Scene::following(plot, frame, outlines, camera).map_err(PlotError::Request)?;
     let undeformed = Scene::undeformed(plot, outlines);
     let tl = format!("t = {} {}", time_label(frame.time), plot.units.time);
     let mut panels = Vec::new();
@@ -230,6 +264,11 @@ pub fn configuration(
         }
     }
     share_extents(&mut panels);
+    let key = key::entries(
+        plot,
+        !undeformed.outlines.is_empty(),
+        compare == Compare::Superpose,
+    );
     let n = panels.len();
     let columns = match (columns, compare) {
         (0, Compare::Beside) => 2 * views.len().min(2),
@@ -238,23 +277,23 @@ pub fn configuration(
         (c, _) => c,
     };
     Ok(Sheet {
-        title: format!("{}, {tl}{}", title(plot), follow_note(follow)),
+        title: format!("{}, {tl}{}", title(plot), camera.note()),
         unit: plot.units.length.clone(),
         panels,
         columns,
+        key,
     })
 }
 
 /// The model at several times in one view per row, times across; the undeformed
-/// configuration in grey under each when `ghost`; seen from a camera moving with body
-/// `follow` when given.
+/// configuration in grey under each when `ghost`; seen from `camera`.
 pub fn sheet(
     plot: &PlotFile,
     outlines: &Outlines,
     times: &[f64],
     views: &[View],
     ghost: bool,
-    follow: Option<u32>,
+    camera: Camera,
 ) -> Result<Sheet, PlotError> {
     let undeformed = Scene::undeformed(plot, outlines);
     let mut panels = Vec::new();
@@ -266,7 +305,7 @@ pub fn sheet(
                 layers.push((undeformed.clone(), Layer::Ghost));
             }
             let scene =
-                Scene::following(plot, frame, outlines, follow).map_err(PlotError::Request)?;
+                Scene::following(plot, frame, outlines, camera).map_err(PlotError::Request)?;
             layers.push((scene, Layer::Model));
             panels.push(Panel {
                 view: *v,
@@ -283,9 +322,10 @@ pub fn sheet(
     }
     share_extents(&mut panels);
     Ok(Sheet {
-        title: format!("{}{}", title(plot), follow_note(follow)),
+        title: format!("{}{}", title(plot), camera.note()),
         unit: plot.units.length.clone(),
         panels,
         columns: times.len().max(1),
+        key: key::entries(plot, !undeformed.outlines.is_empty(), ghost),
     })
 }

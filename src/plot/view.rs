@@ -97,7 +97,9 @@ impl View {
             right,
             up,
             toward: right.cross(&up),
-            depth_cue: matches!(self, View::Oblique { .. }),
+            // Every view fades far lines: the front view of a neck, its facets and
+            // ligaments behind the vertebral bodies, is a tangle without it.
+            depth_cue: true,
         }
     }
 
