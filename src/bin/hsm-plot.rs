@@ -234,8 +234,9 @@ struct HistoryArgs {
     /// Peaks marked: max, min, abs, both, none.
     #[arg(long, default_value = "abs", value_parser = Peaks::parse)]
     peaks: Peaks,
-    /// Corner of the legend: upper-left, upper-right, lower-left, lower-right.
-    #[arg(long, default_value = "upper-left", value_parser = Corner::parse)]
+    /// Corner of the legend: auto (where it covers the fewest samples), upper-left,
+    /// upper-right, lower-left, lower-right.
+    #[arg(long, default_value = "auto", value_parser = Corner::parse)]
     legend: Corner,
     /// Time range shown, FROM,TO (after scaling).
     #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]

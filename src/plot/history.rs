@@ -55,26 +55,30 @@ impl Peaks {
 /// Colours of the runs, in order.
 /// The first six as before; four more so that a 3 x 3 study's cases (hsm sweep) each
 /// get their own.
+/// Run curves: the Okabe-Ito palette (Okabe and Ito, Color Universal Design, 2008),
+/// which readers with any common colour-vision deficiency tell apart, black and the
+/// faint yellow last, then two of Paul Tol's muted colours.
 pub const RUN_COLOURS: [RGBColor; 10] = [
-    RGBColor(20, 60, 170),
-    RGBColor(200, 30, 30),
-    RGBColor(20, 140, 60),
-    RGBColor(220, 130, 0),
-    RGBColor(130, 40, 160),
-    RGBColor(0, 150, 170),
-    RGBColor(120, 80, 20),
-    RGBColor(230, 90, 170),
-    RGBColor(90, 90, 90),
-    RGBColor(150, 170, 0),
+    RGBColor(0, 114, 178),
+    RGBColor(213, 94, 0),
+    RGBColor(0, 158, 115),
+    RGBColor(204, 121, 167),
+    RGBColor(230, 159, 0),
+    RGBColor(86, 180, 233),
+    RGBColor(0, 0, 0),
+    RGBColor(136, 34, 85),
+    RGBColor(153, 153, 51),
+    RGBColor(51, 34, 136),
 ];
-/// Colours of the measured curves, muted so the runs stand out.
+/// Measured subjects: greys of four lightnesses (the runs carry the colour).
 pub const MEASURED_COLOURS: [RGBColor; 4] = [
-    RGBColor(120, 120, 120),
-    RGBColor(160, 120, 90),
-    RGBColor(100, 140, 120),
-    RGBColor(140, 110, 150),
+    RGBColor(110, 110, 110),
+    RGBColor(150, 150, 150),
+    RGBColor(80, 80, 80),
+    RGBColor(175, 175, 175),
 ];
-pub const BAND: RGBColor = RGBColor(150, 180, 230);
+/// The corridor: a light warm grey, unlike every run colour.
+pub const BAND: RGBColor = RGBColor(215, 200, 170);
 
 #[derive(Debug, Clone)]
 pub struct History {
@@ -93,6 +97,9 @@ pub struct History {
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Corner {
+    /// The corner whose legend box covers the fewest samples; the vertical range grows
+    /// to make room above the curves when every corner would cover some.
+    Auto,
     UpperLeft,
     UpperRight,
     LowerLeft,
@@ -102,13 +109,14 @@ pub enum Corner {
 impl Corner {
     pub fn parse(s: &str) -> Result<Corner, String> {
         Ok(match s {
+            "auto" => Corner::Auto,
             "upper-left" => Corner::UpperLeft,
             "upper-right" => Corner::UpperRight,
             "lower-left" => Corner::LowerLeft,
             "lower-right" => Corner::LowerRight,
             _ => {
                 return Err(format!(
-                    "expected upper-left, upper-right, lower-left or lower-right, found '{s}'"
+                    "expected auto, upper-left, upper-right, lower-left or lower-right, found '{s}'"
                 ));
             }
         })
@@ -116,7 +124,7 @@ impl Corner {
 
     fn position(&self) -> SeriesLabelPosition {
         match self {
-            Corner::UpperLeft => SeriesLabelPosition::UpperLeft,
+            Corner::Auto | Corner::UpperLeft => SeriesLabelPosition::UpperLeft,
             Corner::UpperRight => SeriesLabelPosition::UpperRight,
             Corner::LowerLeft => SeriesLabelPosition::LowerLeft,
             Corner::LowerRight => SeriesLabelPosition::LowerRight,
@@ -182,6 +190,115 @@ impl History {
     }
 }
 
+impl History {
+    /// Every label the legend lists, in its order.
+    fn legend_labels(&self) -> Vec<String> {
+        let mut out: Vec<String> = self.band.iter().map(|b| format!("corridor: {}", b.label)).collect();
+        out.extend(self.measured.iter().chain(&self.runs).map(|s| s.label.clone()));
+        out
+    }
+
+    /// The legend box's size in pixels: plotters' layout (a 30 px sample column, 10 px
+    /// margins, one row per label of the text's height), with 10 % to spare.
+    fn legend_size<DB: DrawingBackend>(
+        &self,
+        area: &DrawingArea<DB, Shift>,
+        canvas: &Canvas,
+    ) -> (f64, f64) {
+        let style = (FAMILY, canvas.text(13.0)).into_text_style(area);
+        let labels = self.legend_labels();
+        let (mut w, mut h) = (0.0f64, 0.0);
+        for l in &labels {
+            let (lw, lh) = area.estimate_text_size(l, &style).unwrap_or((0, 0));
+            w = w.max(lw as f64);
+            h += lh as f64 + canvas.text(2.0);
+        }
+        let m = canvas.text(10.0);
+        (1.1 * (w + canvas.text(30.0) + 3.0 * m), 1.1 * (h + 2.0 * m))
+    }
+
+    /// The legend's corner and the vertical range: the chosen corner, or with `Auto`
+    /// the corner whose box (legend size plus its 10 px margin, in a plotting area of
+    /// `plotting` pixels) holds the fewest samples of curves and corridor, the earliest
+    /// of upper-left, upper-right, lower-left, lower-right on a tie. When every corner
+    /// holds some, the range grows upwards until the legend fits above the curves.
+    fn place_legend(
+        &self,
+        xr: (f64, f64),
+        yr: (f64, f64),
+        plotting: (f64, f64),
+        legend: (f64, f64),
+    ) -> (Corner, (f64, f64)) {
+        if self.legend != Corner::Auto {
+            return (self.legend, yr);
+        }
+        let (pw, ph) = (plotting.0.max(1.0), plotting.1.max(1.0));
+        let mut points: Vec<(f64, f64)> = self
+            .runs
+            .iter()
+            .chain(&self.measured)
+            .flat_map(|s| s.t.iter().copied().zip(s.y.iter().copied()))
+            .collect();
+        if let Some(b) = &self.band {
+            points.extend(b.t.iter().copied().zip(b.lower.iter().copied()));
+            points.extend(b.t.iter().copied().zip(b.upper.iter().copied()));
+        }
+        points.retain(|(t, y)| t.is_finite() && y.is_finite() && *t >= xr.0 && *t <= xr.1);
+        // The box's reach along each axis as fractions of the plotting area.
+        let fx = ((legend.0 + 10.0) / pw).min(1.0);
+        let fy = ((legend.1 + 10.0) / ph).min(1.0);
+        let count = |corner: Corner, yr: (f64, f64)| {
+            points
+                .iter()
+                .filter(|(t, y)| {
+                    let u = (t - xr.0) / (xr.1 - xr.0);
+                    let v = (y - yr.0) / (yr.1 - yr.0);
+                    let left = u <= fx;
+                    let right = u >= 1.0 - fx;
+                    let top = v >= 1.0 - fy;
+                    let bottom = v <= fy;
+                    match corner {
+                        Corner::UpperLeft | Corner::Auto => left && top,
+                        Corner::UpperRight => right && top,
+                        Corner::LowerLeft => left && bottom,
+                        Corner::LowerRight => right && bottom,
+                    }
+                })
+                .count()
+        };
+        let corners = [
+            Corner::UpperLeft,
+            Corner::UpperRight,
+            Corner::LowerLeft,
+            Corner::LowerRight,
+        ];
+        let best = |yr| {
+            corners
+                .iter()
+                .map(|&c| (count(c, yr), c))
+                .min_by_key(|(n, _)| *n)
+                .unwrap_or((0, Corner::UpperLeft))
+        };
+        let (n, corner) = best(yr);
+        if n == 0 || fy >= 0.9 {
+            return (corner, yr);
+        }
+        // Room above: the top fy of the grown range lies above every sample.
+        let top = points.iter().map(|p| p.1).fold(yr.0, f64::max);
+        let grown = (yr.0, yr.0 + (top - yr.0) / (1.0 - fy) + 0.02 * (yr.1 - yr.0));
+        let (upper, c) = [Corner::UpperLeft, Corner::UpperRight]
+            .iter()
+            .map(|&c| (count(c, grown), c))
+            .min_by_key(|(n, _)| *n)
+            .unwrap_or((0, Corner::UpperLeft));
+        if upper < n {
+            (c, grown)
+        } else {
+            (corner, yr)
+        }
+    }
+}
+
 impl Picture for History {
     fn draw<DB: DrawingBackend>(
         &self,
@@ -190,6 +307,13 @@ impl Picture for History {
     ) -> Result<(), String> {
         let area = titled(area, canvas, &self.title, 20.0)?;
         let (xr, yr) = self.ranges();
+        let (dw, dh) = area.dim_in_pixel();
+        let plotting = (
+            dw as f64 - (2 * canvas.px(12.0) + canvas.px(72.0)) as f64,
+            dh as f64 - (2 * canvas.px(12.0) + canvas.px(46.0)) as f64,
+        );
+        let legend_box = self.legend_size(&area, canvas);
+        let (corner, yr) = self.place_legend(xr, yr, plotting, legend_box);
         let (xd, yd) = (decimals(xr.1 - xr.0), decimals(yr.1 - yr.0));
         let x_fmt = move |x: &f64| tick(*x, xd);
         let y_fmt = move |y: &f64| tick(*y, yd);
@@ -284,7 +408,7 @@ impl Picture for History {
         }
         chart
             .configure_series_labels()
-            .position(self.legend.position())
+            .position(corner.position())
             .legend_area_size(canvas.px(30.0))
             .margin(canvas.px(10.0))
             .background_style(WHITE.mix(0.85))

@@ -105,7 +105,7 @@ impl HistorySpec {
             title: None,
             x_label: None,
             y_label: None,
-            legend: Corner::UpperLeft,
+            legend: Corner::Auto,
             cfc: None,
             rate: false,
             run_time_unit: None,
@@ -169,13 +169,7 @@ impl HistorySpec {
         for (s, r) in runs.iter_mut().zip(&ratings) {
             s.label = rated::legend_label(&s.label, &r.rating);
         }
-        let note = |unit: String, k: f64| {
-            if k != 1.0 {
-                format!("{unit} x {k}")
-            } else {
-                unit
-            }
-        };
+        let note = scaled_unit;
         Ok((
             History {
                 title: self.title.clone().unwrap_or_else(|| self.channel.clone()),
@@ -302,6 +296,35 @@ impl HistorySpec {
                 )))
             }
         }
+    }
+}
+
+/// The unit label of values in `unit` multiplied by `k`: the unit they are then in
+/// when `k` is a known conversion (rad x 180/pi = deg, s x 1000 = ms, m x 1000 = mm,
+/// m/s^2 / 9.80665 = g, N x 0.001 = kN: to 1e-6), else `unit x k` (k with four
+/// significant digits), or `x k` when the unit is unknown.
+pub fn scaled_unit(unit: String, k: f64) -> String {
+    if k == 1.0 {
+        return unit;
+    }
+    let near = |a: f64, b: f64| (a / b - 1.0).abs() < 1e-6;
+    let u = unit.trim();
+    if near(k, 180.0 / std::f64::consts::PI) && u.contains("rad") {
+        return u.replace("rad", "deg");
+    }
+    let prefixed = match (u, k) {
+        ("s", k) if near(k, 1000.0) => Some("ms"),
+        ("m", k) if near(k, 1000.0) => Some("mm"),
+        ("m/s", k) if near(k, 1000.0) => Some("mm/s"),
+        ("N", k) if near(k, 0.001) => Some("kN"),
+        ("N*m", k) if near(k, 0.001) => Some("kN*m"),
+        ("m/s^2", k) if near(k, 1.0 / crate::yardsticks::units::STANDARD_GRAVITY) => Some("g"),
+        _ => None,
+    };
+    match prefixed {
+        Some(p) => p.to_string(),
+        None if u.is_empty() => format!("x {}", super::sheet::significant(k)),
+        None => format!("{u} x {}", super::sheet::significant(k)),
     }
 }
 

@@ -247,9 +247,21 @@ pub fn run_channel(run: &Path, channel: &str) -> Result<(Series, String, String)
     )))
 }
 
+/// A column header that names time: `t`, `time`, or either with a unit (`t [s]`,
+/// `Time (ms)`).
+fn is_time_header(h: &str) -> bool {
+    let h = h.to_ascii_lowercase();
+    let word = h
+        .split(|c: char| c.is_whitespace() || c == '[' || c == '(')
+        .next()
+        .unwrap_or("");
+    word == "t" || word == "time"
+}
+
 /// Measured curves: (time, value) column pairs, one per subject, under a header row
 /// whose pair's first field names the subject. A pair may end early (empty fields
-/// from there on).
+/// from there on). A pair whose first field names time (`time [ms],force [N]`)
+/// is named by its second field.
 pub fn read_measured(path: &Path) -> Result<Vec<Series>, PlotError> {
     let lines = read_lines(path)?;
     let Some(first) = lines.first() else {
@@ -278,10 +290,12 @@ pub fn read_measured(path: &Path) -> Result<Vec<Series>, PlotError> {
         .chunks(2)
         .enumerate()
         .map(|(i, p)| Series {
-            label: if p[0].trim().is_empty() {
-                format!("subject {}", i + 1)
-            } else {
-                p[0].trim().to_string()
+            // A pair headed like a plain CSV's (`time [ms],force [N]`) is named by
+            // its value column; the NBDL layout names the subject over its time.
+            label: match (p[0].trim(), p[1].trim()) {
+                (t, y) if is_time_header(t) && !y.is_empty() => y.to_string(),
+                ("", _) => format!("subject {}", i + 1),
+                (t, _) => t.to_string(),
             },
             t: vec![],
             y: vec![],
