@@ -106,8 +106,8 @@ fn every_command_works_on_a_shipped_deck() {
     let (ok, so, se) = plot(&["requests", hsp]);
     assert!(ok, "{se}");
     assert!(
-        so.contains("wrote") || so.contains("asks for no plots"),
-        "{so}"
+        so.contains("wrote") || se.contains("asks for no plots"),
+        "{so}{se}"
     );
 
     let (ok, so, se) = plot(&["paraview", hsp]);

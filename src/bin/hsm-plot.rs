@@ -74,8 +74,8 @@ struct Model {
     #[arg(long)]
     no_outlines: bool,
     /// Draw the model as seen from a camera moving with this body's centre of
-    /// gravity (e.g. the sled-driven T1). Default: the camera moves with the mean of
-    /// the bodies' centres, so the model stays in the frame.
+    /// gravity (e.g. the sled-driven T1). Default: fixed when some body never moves,
+    /// else moving with the mean of the bodies' centres, so the model stays in view.
     #[arg(long, conflicts_with = "fixed")]
     follow: Option<u32>,
     /// A camera fixed in the lab (global axes): the model's whole travel is shown.
@@ -84,11 +84,11 @@ struct Model {
 }
 
 impl Model {
-    fn camera(&self) -> Camera {
+    fn camera(&self, plot: &PlotFile) -> Camera {
         match (self.follow, self.fixed) {
             (Some(id), _) => Camera::Body(id),
             (None, true) => Camera::Fixed,
-            (None, false) => Camera::Centre,
+            (None, false) => Camera::default_for(plot),
         }
     }
 }
@@ -365,7 +365,7 @@ fn run(command: Command) -> Result<(), PlotError> {
             let (plot, outlines) = load(&model)?;
             let t = match time {
                 Some(t) => t,
-                None => sheet::farthest_frame(&plot, model.camera())?.time,
+                None => sheet::farthest_frame(&plot, model.camera(&plot))?.time,
             };
             let s = sheet::configuration(
                 &plot,
@@ -374,7 +374,7 @@ fn run(command: Command) -> Result<(), PlotError> {
                 &views,
                 compare,
                 columns,
-                model.camera(),
+                model.camera(&plot),
             )?;
             let frame_t = sheet::frame_at(&plot, t)?.time;
             let out = picture.output.unwrap_or_else(|| {
@@ -407,7 +407,7 @@ fn run(command: Command) -> Result<(), PlotError> {
                 &times,
                 &views,
                 !no_ghost,
-                model.camera(),
+                model.camera(&plot),
             )?;
             let out = picture
                 .output
@@ -442,7 +442,7 @@ fn run(command: Command) -> Result<(), PlotError> {
                 every,
                 fps,
                 ghost: !no_ghost,
-                camera: model.camera(),
+                camera: model.camera(&plot),
             };
             let c = canvas(size, dpi, (420 * views.len().max(1) as u32, 520));
             let n = a.save(&plot, &outlines, &out, &c)?;

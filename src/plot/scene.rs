@@ -47,7 +47,7 @@ impl EndIndex {
 
 /// Where the pictures are seen from. Pictures move with the model by default: a sled
 /// run carries the neck metres away, and a fixed view of all of it shows a dot.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Camera {
     /// Fixed in the lab (global axes).
     Fixed,
@@ -55,11 +55,34 @@ pub enum Camera {
     Body(u32),
     /// Moving with the mean of the bodies' centres of gravity (unweighted: the plot
     /// file has no masses).
-    #[default]
     Centre,
 }
 
 impl Camera {
+    /// The default camera for a run: fixed when some body never moves (the model has
+    /// a ground, and a view fixed to it keeps the model in the frame and the ground
+    /// still), else moving with the model's centre (a sled run, a free flight).
+    pub fn default_for(plot: &PlotFile) -> Camera {
+        let size = plot
+            .bodies
+            .iter()
+            .flat_map(|a| plot.bodies.iter().map(move |b| (a.position - b.position).norm()))
+            .fold(0.0, f64::max)
+            .max(f64::MIN_POSITIVE);
+        let still = |i: usize| {
+            plot.frames.iter().all(|f| {
+                f.bodies
+                    .get(i)
+                    .is_some_and(|b| (b.position - plot.bodies[i].position).norm() <= 1e-9 * size)
+            })
+        };
+        if !plot.frames.is_empty() && (0..plot.bodies.len()).any(still) {
+            Camera::Fixed
+        } else {
+            Camera::Centre
+        }
+    }
+
     /// How far the camera has moved at `frame` since t = 0.
     pub fn displacement(&self, plot: &PlotFile, frame: &PlotFrame) -> Result<Vec3, String> {
         match *self {

@@ -108,7 +108,9 @@ pub trait Integrator {
     fn step_change(&mut self) -> Option<(f64, f64)> {
         None
     }
-    /// Progress as (done, of), for the progress bar.
+    /// Progress as (done, of), for the progress bar: a time integration reports the
+    /// model time reached against the end time (`time_progress`); a static solution
+    /// its load steps.
     fn progress(&self) -> (u64, u64);
     /// What the method did, for the report: its step control and a line of its
     /// iterations (empty for the explicit integration).
@@ -211,4 +213,13 @@ pub fn drive(
         (Termination::Failed(m), Some(kind)) => Err(kind(m)),
         (Termination::Failed(m), None) => Err(RunError::Unstable(m)),
     }
+}
+
+/// Progress of a time integration at model time `t` of `end`: millionths of the end
+/// time, which stay right when the time step changes (a count of steps estimated
+/// from the first step does not: a run ended at 139463 of 136533 steps, issue 17).
+pub fn time_progress(t: f64, end: f64) -> (u64, u64) {
+    const OF: u64 = 1_000_000;
+    let f = if end > 0.0 { (t / end).clamp(0.0, 1.0) } else { 1.0 };
+    ((f * OF as f64).round() as u64, OF)
 }

@@ -229,7 +229,7 @@ impl Integrator for Explicit<'_> {
     }
 
     fn progress(&self) -> (u64, u64) {
-        (self.cd.step, self.summary.steps.max(self.cd.step))
+        super::driver::time_progress(self.cd.time(), self.model.solution.end_time)
     }
 
     fn report(&self) -> (StepControl, String) {

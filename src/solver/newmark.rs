@@ -86,7 +86,6 @@ pub struct Implicit<'m> {
     inertia: Vec<Mat3>,
     length: f64,
     h: f64,
-    steps: u64,
     /// Steps done and the time of the current state.
     step: u64,
     t: f64,
@@ -141,7 +140,6 @@ impl<'m> Implicit<'m> {
             dofs: free_dofs(model),
             length: model_length(model),
             h,
-            steps: super::run::steps_for(model.solution.end_time, h),
             step: 0,
             t: 0.0,
             next: now.clone(),
@@ -281,7 +279,7 @@ impl Integrator for Implicit<'_> {
     }
 
     fn progress(&self) -> (u64, u64) {
-        (self.step, self.steps.max(self.step))
+        super::driver::time_progress(self.t, self.model.solution.end_time)
     }
 
     fn report(&self) -> (StepControl, String) {

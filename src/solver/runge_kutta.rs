@@ -456,7 +456,7 @@ impl Integrator for RungeKutta<'_> {
     }
 
     fn progress(&self) -> (u64, u64) {
-        ((1000.0 * self.t / self.end) as u64, 1000)
+        super::driver::time_progress(self.t, self.end)
     }
 
     fn report(&self) -> (StepControl, String) {

@@ -48,7 +48,8 @@ enum Command {
         /// Worker threads for element loops of large models (0: one per core).
         #[arg(long, default_value_t = 0)]
         threads: usize,
-        /// No progress bar.
+        /// No progress bar and no summary line (warnings and errors are still printed,
+        /// on stderr).
         #[arg(short, long)]
         quiet: bool,
         /// List every point of every curve in the listing (by default a curve of more
@@ -239,23 +240,41 @@ fn run(
     let stem = stem(deck);
     let dir = output.unwrap_or_else(|| PathBuf::from(format!("{stem}.out")));
     let (code, text) = run_into(deck, &dir, model, quiet, listing);
-    eprint!("{text}");
+    text.print(quiet);
     ExitCode::from(code)
 }
 
-/// Runs the model into `dir`; returns the exit status (0 or 1) and the summary lines
-/// `hsm run` prints on stderr.
+/// A run's printed text, by the convention of both binaries (docs/output-format.md,
+/// "What the programs print"): results and summaries on stdout (none with `-q`),
+/// diagnostics (warnings, errors) on stderr.
+#[derive(Default)]
+struct Printed {
+    out: String,
+    err: String,
+}
+
+impl Printed {
+    fn print(&self, quiet: bool) {
+        if !quiet {
+            print!("{}", self.out);
+        }
+        eprint!("{}", self.err);
+    }
+}
+
+/// Runs the model into `dir`; returns the exit status (0 or 1) and what `hsm run`
+/// prints: the summary line (stdout), warnings and errors (stderr).
 fn run_into(
     deck: &Path,
     dir: &Path,
     model: &Model,
     quiet: bool,
     listing: ListingOptions,
-) -> (u8, String) {
+) -> (u8, Printed) {
     use std::fmt::Write;
     let stem = stem(deck);
-    let mut text = String::new();
-    let mut bar = Progress::new(quiet);
+    let mut text = Printed::default();
+    let mut bar = Progress::new(quiet, model);
     let started = Instant::now();
     let result = run_in_folder_with(model, dir, &stem, listing, &mut |step, steps| {
         bar.update(step, steps)
@@ -275,7 +294,7 @@ fn run_into(
                 .map(|m| format!("{:.4e}", m.frequency()))
                 .collect();
             let _ = writeln!(
-                text,
+                text.out,
                 "{}: modal analysis of {} in {seconds:.2} s; lowest elastic {} {} per {}; {}; results in {}",
                 deck.display(),
                 counted(
@@ -297,7 +316,7 @@ fn run_into(
         }
         Ok(Outcome::Integration(report)) if !report.detail.is_empty() => {
             let _ = writeln!(
-                text,
+                text.out,
                 "{}: {} to t = {:.6e} in {seconds:.2} s; results in {}",
                 deck.display(),
                 report.detail,
@@ -327,7 +346,7 @@ fn run_into(
                 )
             };
             let _ = writeln!(
-                text,
+                text.out,
                 "{}: {steps} to t = {:.6e} in {seconds:.2} s; energy balance error {:.3e}; results in {}",
                 deck.display(),
                 report.state.time,
@@ -335,17 +354,17 @@ fn run_into(
                 dir.display()
             );
             for w in &report.warnings {
-                let _ = writeln!(text, "warning: {w}");
+                let _ = writeln!(text.err, "warning: {w}");
             }
             (0, text)
         }
         Err(e) if matches!(model.solution.analysis, hsm::model::Analysis::Modal(_)) => {
-            let _ = writeln!(text, "error: {}: {e}", deck.display());
+            let _ = writeln!(text.err, "error: {}: {e}", deck.display());
             (1, text)
         }
         Err(e) => {
             let _ = writeln!(
-                text,
+                text.err,
                 "error: {e}\nresults written up to the failure are kept in {}",
                 dir.display()
             );
@@ -354,43 +373,79 @@ fn run_into(
     }
 }
 
-/// A progress bar on stderr, only on a terminal, outside CI, and only once a run has taken a second.
+/// A progress bar on stderr, only on a terminal, outside CI (`CI` set to anything
+/// but `false`), and only once a run has taken a second. It shows the model time
+/// reached against the end time, the rate (model time per second of wall clock, over
+/// the run so far) and the time left at that rate.
 struct Progress {
     enabled: bool,
     started: Instant,
     bar: Option<indicatif::ProgressBar>,
+    /// End time and its unit label; None: a static solution (load steps).
+    end: Option<(f64, String)>,
 }
 
 impl Progress {
-    fn new(quiet: bool) -> Self {
-        let enabled = !quiet && std::io::stderr().is_terminal() && std::env::var_os("CI").is_none();
+    fn new(quiet: bool, model: &Model) -> Self {
+        let ci = std::env::var("CI").is_ok_and(|v| !v.eq_ignore_ascii_case("false"));
+        let enabled = !quiet && std::io::stderr().is_terminal() && !ci;
+        let end = match model.solution.analysis {
+            hsm::model::Analysis::Static(_) => None,
+            _ => Some((model.solution.end_time, model.units.time.clone())),
+        };
         Progress {
             enabled,
             started: Instant::now(),
             bar: None,
+            end,
         }
     }
 
-    fn update(&mut self, step: u64, steps: u64) {
-        if !self.enabled || self.started.elapsed() < Duration::from_secs(1) {
+    fn update(&mut self, done: u64, of: u64) {
+        let elapsed = self.started.elapsed();
+        if !self.enabled || elapsed < Duration::from_secs(1) || of == 0 {
             return;
         }
         let bar = self.bar.get_or_insert_with(|| {
-            let b = indicatif::ProgressBar::new(steps);
-            if let Ok(style) =
-                indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} steps, {eta} left")
-            {
+            let b = indicatif::ProgressBar::new(of);
+            if let Ok(style) = indicatif::ProgressStyle::with_template("{bar:40} {msg}") {
                 b.set_style(style);
             }
             b
         });
-        bar.set_position(step);
+        bar.set_length(of);
+        bar.set_position(done.min(of));
+        let fraction = done as f64 / of as f64;
+        let wall = elapsed.as_secs_f64();
+        let left = if fraction > 0.0 {
+            format!("{} left", clock(wall * (1.0 - fraction) / fraction))
+        } else {
+            "time left not known yet".into()
+        };
+        bar.set_message(match &self.end {
+            Some((end, unit)) => format!(
+                "t = {:.4e} of {end:.4e} {unit}, {:.3e} {unit} per second, {left}",
+                fraction * end,
+                fraction * end / wall
+            ),
+            None => format!("load step {done} of {of}, {left}"),
+        });
     }
 
     fn finish(&mut self) {
         if let Some(b) = self.bar.take() {
             b.finish_and_clear();
         }
+    }
+}
+
+/// A wall-clock duration as `1 h 02 min`, `3 min 05 s` or `12 s`.
+fn clock(seconds: f64) -> String {
+    let s = seconds.max(0.0).round() as u64;
+    match s {
+        0..60 => format!("{s} s"),
+        60..3600 => format!("{} min {:02} s", s / 60, s % 60),
+        _ => format!("{} h {:02} min", s / 3600, (s % 3600) / 60),
     }
 }
 

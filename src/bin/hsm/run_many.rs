@@ -57,23 +57,30 @@ pub fn run(
             };
             let (code, text) = match deck::read_file_opts(d, options) {
                 Ok(l) => {
-                    let mut text = String::new();
+                    let mut warnings = String::new();
                     for w in &l.warnings {
-                        let _ = writeln!(text, "{w}");
+                        let _ = writeln!(warnings, "{w}");
                     }
-                    let (code, summary) = crate::run_into(d, &dir, &l.model, true, listing);
-                    (code, text + &summary)
+                    let (code, mut text) = crate::run_into(d, &dir, &l.model, true, listing);
+                    text.err.insert_str(0, &warnings);
+                    (code, text)
                 }
-                Err(e) => (2, format!("{e}\n")),
+                Err(e) => (
+                    2,
+                    crate::Printed {
+                        out: String::new(),
+                        err: format!("{e}\n"),
+                    },
+                ),
             };
             let _guard = printing.lock();
-            eprint!("{text}");
+            text.print(false);
             code
         })
         .collect();
     let worst = codes.iter().copied().max().unwrap_or(0);
     let n = |c: u8| codes.iter().filter(|x| **x == c).count();
-    eprintln!(
+    println!(
         "{}: {} ran, {} failed, {} with input errors; exit status {worst}",
         hsm::output::counted(decks.len() as u64, "deck", "decks"),
         n(0),
