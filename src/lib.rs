@@ -9,6 +9,7 @@ pub mod builder;
 pub mod curve;
 pub mod deck;
 pub mod elements;
+pub mod exchange;
 pub mod fit;
 pub mod model;
 pub mod numeric;

@@ -212,3 +212,56 @@ fn requests_with_the_plot_file_named_without_a_folder_reads_the_run_beside_it() 
     let png = image::open(dir.join("B2.az.png")).unwrap();
     assert_eq!((png.width(), png.height()), (1000, 640));
 }
+
+/// Issue 17: `hsm-plot requests RUN.hsp -o img/requests` failed when the folder did not
+/// exist; every command now creates it (as `hsm run -o` and `paraview -o` do). `-q`
+/// prints no summary line; a run whose deck cannot be found warns that its outlines
+/// may be missing, on stderr.
+#[test]
+fn output_folders_are_created_quiet_is_quiet_and_a_lost_deck_is_a_warning() {
+    let dir = temp("folders");
+    let deck =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("decks/dri_step.hsm"))
+            .unwrap()
+            .replace(
+                "*END",
+                "*PLOT\nB2.az                         occupant acceleration\n*END",
+            );
+    std::fs::write(dir.join("plotted.hsm"), deck).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_hsm"))
+        .args(["run", "plotted.hsm", "-q", "-o", "run"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.stdout.is_empty(), "hsm run -q prints no summary");
+    let hsp = dir.join("run/plotted.hsp");
+    let hsp = hsp.to_str().unwrap();
+    let img = dir.join("img/requests");
+    let (ok, so, se) = plot(&["requests", hsp, "-o", img.to_str().unwrap()]);
+    assert!(ok, "{se}");
+    assert!(so.contains("B2.az.png"), "{so}");
+    assert!(image::open(img.join("B2.az.png")).is_ok());
+    let deep = dir.join("a/b/c/config.png");
+    let (ok, so, se) = plot(&["-q", "config", hsp, "-o", deep.to_str().unwrap()]);
+    assert!(ok, "{se}");
+    assert!(so.is_empty(), "-q: {so}");
+    assert!(deep.is_file());
+    // The deck (plotted.hsm, relative to where the run started) is found from here
+    // only by its name beside the run's folder: no warning.
+    assert!(!se.contains("warning"), "{se}");
+    // Moved away from its deck, the plot file cannot know about outlines: a warning.
+    let lost = temp("folders-lost");
+    std::fs::copy(dir.join("run/plotted.hsp"), lost.join("plotted.hsp")).unwrap();
+    let (ok, _, se) = plot(&[
+        "config",
+        lost.join("plotted.hsp").to_str().unwrap(),
+        "-o",
+        lost.join("c.png").to_str().unwrap(),
+    ]);
+    assert!(ok, "{se}");
+    assert!(
+        se.contains("hsm-plot: warning:") && se.contains("plotted.hsm it was run from is not found"),
+        "{se}"
+    );
+}

@@ -287,7 +287,8 @@ fn a_history_spec_brings_runs_and_measured_data_to_one_axis() {
     let h = spec.build().unwrap();
     assert_eq!(h.runs[0].label, run.file_name().unwrap().to_string_lossy());
     assert_eq!(h.runs[0].peak(Some(true)).unwrap(), (250.0, 100.0));
-    assert_eq!(h.x_label, "t [s x 1000]");
+    // s x 1000 is ms (docs/plotting.md, the default axis labels).
+    assert_eq!(h.x_label, "t [ms]");
     let labels: Vec<&str> = h.measured.iter().map(|s| s.label.as_str()).collect();
     assert_eq!(labels, ["PID 1636", "PID 1635"], "in the order asked");
     // PID 1635's peak 87.62031567 deg at 164 ms, scaled by 2 and shifted to 124 ms.

@@ -142,3 +142,25 @@ fn the_shipped_neck_outlines_carry_a_head_and_eight_vertebrae() {
     assert!(zmax - zmin < 0.017, "vertebra height {}", zmax - zmin);
     assert!((xmin + 0.040).abs() < 1e-12, "spinous process tip {xmin}");
 }
+
+/// Issue 17: a run started in decks/ records its deck as `nbdl.hsm`; plotted from
+/// elsewhere, with the results written beside the deck (`-o` into a sibling folder),
+/// the outline file is found by the deck's name in the plot file's parent folders,
+/// and the search says whether the deck itself was found.
+#[test]
+fn the_outline_file_is_found_by_the_decks_name_beside_the_results() {
+    let root = std::env::temp_dir().join(format!("hsm-outline-search-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&root);
+    std::fs::create_dir_all(root.join("decks/results/run1")).unwrap();
+    std::fs::write(root.join("decks/neck.hsm"), "*TITLE\nx\n").unwrap();
+    std::fs::write(root.join("decks/neck.outlines"), "hsm-outlines 1\n").unwrap();
+    let hsp = root.join("decks/results/run1/neck.hsp");
+    // The source as the run saw it: relative to a working directory that is not here.
+    let found = hsm::plot::outline::search(&hsp, "elsewhere/neck.hsm");
+    assert_eq!(found.found, Some(root.join("decks/neck.outlines")));
+    assert!(found.deck_found);
+    let lost = hsm::plot::outline::search(&root.join("x.hsp"), "elsewhere/neck.hsm");
+    assert_eq!(lost.found, None);
+    assert!(!lost.deck_found);
+    let _ = std::fs::remove_dir_all(&root);
+}

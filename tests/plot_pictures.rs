@@ -8,6 +8,7 @@ mod plot_common;
 use hsm::plot::canvas::{self, Canvas};
 use hsm::plot::configuration::{BODY, Extent, Layer, OUTLINE, Panel, PanelGeometry};
 use hsm::plot::font;
+use hsm::plot::text::CrispText;
 use hsm::plot::scene::{Camera, Scene};
 use hsm::plot::sheet::{self, Compare, Sheet};
 use hsm::plot::view::View;
@@ -25,8 +26,12 @@ fn render(s: &Sheet) -> (Pixels, Vec<PanelGeometry>) {
     font::ensure_registered();
     let mut rgb = vec![0u8; (CANVAS.width * CANVAS.height * 3) as usize];
     let geometry = {
-        let root =
-            BitMapBackend::with_buffer(&mut rgb, (CANVAS.width, CANVAS.height)).into_drawing_area();
+        // The backend hsm-plot draws bitmaps with (its own text layout).
+        let root = CrispText(BitMapBackend::with_buffer(
+            &mut rgb,
+            (CANVAS.width, CANVAS.height),
+        ))
+        .into_drawing_area();
         root.fill(&WHITE).unwrap();
         let g = s.draw_with_geometry(&root, &CANVAS).unwrap();
         root.present().unwrap();
@@ -49,7 +54,7 @@ fn rgb(c: RGBColor) -> [u8; 3] {
 #[test]
 fn each_body_centre_is_drawn_where_its_coordinates_put_it() {
     let plot = plot_file();
-    let s = sheet::configuration(
+    let mut s = sheet::configuration(
         &plot,
         &outlines(),
         0.1,
@@ -59,6 +64,7 @@ fn each_body_centre_is_drawn_where_its_coordinates_put_it() {
         Camera::Fixed,
     )
     .unwrap();
+    s.key.clear(); // its body dot is no body (tests/plot_defaults.rs looks at the key)
     let (px, g) = render(&s);
     let g = g[0];
     // Equal axis scales: the same pixels per metre across and up (to the rounding

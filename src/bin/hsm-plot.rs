@@ -187,6 +187,10 @@ enum Command {
         /// Output folder. Default: `<plot stem>_paraview` beside the plot file.
         #[arg(short, long)]
         output: Option<PathBuf>,
+        /// VTU arrays: compressed (appended binary, zlib), binary (appended raw) or
+        /// ascii.
+        #[arg(long, default_value = "compressed", value_parser = paraview::Encoding::parse)]
+        encoding: paraview::Encoding,
     },
 }
 
@@ -476,14 +480,18 @@ fn run(command: Command) -> Result<(), PlotError> {
                 wrote(&out);
             }
         }
-        Command::Paraview { model, output } => {
+        Command::Paraview {
+            model,
+            output,
+            encoding,
+        } => {
             let (plot, outlines) = load(&model)?;
             let stem = model
                 .plot
                 .file_stem()
                 .map_or("hsm".into(), |s| s.to_string_lossy().into_owned());
             let dir = output.unwrap_or_else(|| beside(&model.plot, "_paraview"));
-            let pvd = paraview::export(&plot, &outlines, &dir, &stem)?;
+            let pvd = paraview::export(&plot, &outlines, &dir, &stem, encoding)?;
             say(&format!("{} frames", plot.frames.len()));
             wrote(&pvd);
         }

@@ -4,6 +4,7 @@
 //! everything written so far is kept), 2 input errors (nothing is written).
 
 mod criteria;
+mod export;
 mod filter;
 mod fit;
 mod rate;
@@ -79,6 +80,8 @@ enum Command {
     Fit(fit::FitArgs),
     /// Filter the columns of a CSV (first column time) with the SAE J211-1 channel filter.
     Filter(filter::FilterArgs),
+    /// A finished run's results in other tools' formats: OpenSim body kinematics (.sto).
+    Export(export::ExportArgs),
     /// Run every case of a parameter study (TOML study file, docs/studies.md), or a shard
     /// of it, gather its summary, or write Slurm scripts for a cluster.
     Sweep(Box<sweep::SweepArgs>),
@@ -109,6 +112,7 @@ fn main() -> ExitCode {
         Command::Rate(a) => rate::run(a),
         Command::Fit(a) => fit::run(a),
         Command::Filter(a) => filter::run(a),
+        Command::Export(a) => export::run(a),
         Command::Sweep(a) => sweep::run(*a),
         Command::Check { deck, set } => match load(&deck, &set.options(deck::Checks::default())) {
             Some(l) => {
