@@ -856,6 +856,15 @@ const CASES: &[Case] = &[
         "HIC15 filters its channels at CFC 1000 (the criterion's default class), which needs samples at 10000 Hz or more; the output interval DTOUT = 0.001 gives 1000 Hz",
     ),
     (
+        "e294_plot_channel_unknown",
+        "E294",
+        17,
+        1,
+        "*PLOT",
+        "CHANNEL",
+        "*PLOT channel B2.rzz is not a channel of this run",
+    ),
+    (
         "e298_step_above_critical",
         "E298",
         5,

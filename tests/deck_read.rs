@@ -183,7 +183,7 @@ fn output_and_plot_requests() {
     assert_eq!(
         m.plots,
         vec![PlotRequest {
-            channel: "head_x".into(),
+            channel: "B10.dx".into(),
             title: "Head x displacement, mm".into()
         }]
     );

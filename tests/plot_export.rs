@@ -99,7 +99,7 @@ fn the_vtu_holds_points_cells_velocities_and_element_forces() {
     assert_eq!(
         array(&vtu, "offsets"),
         (1..=3)
-            .chain((5..=21).step_by(2))
+            .chain((5..=23).step_by(2))
             .map(|x| x as f64)
             .collect::<Vec<_>>()
     );

@@ -27,13 +27,6 @@ fn ink(text: &str, size: f64) -> (usize, usize, Vec<f32>) {
     (w, h, g)
 }
 
-/// Columns and rows holding ink above `threshold` in the column range [c0, c1).
-fn rows_with_ink(g: &[f32], w: usize, c0: usize, c1: usize, threshold: f32) -> Vec<usize> {
-    (0..g.len() / w)
-        .filter(|&y| (c0..c1.min(w)).any(|x| g[y * w + x] > threshold))
-        .collect()
-}
-
 /// Pen position (left edge of the advance box) of each character of `text`, then the
 /// end of the last one.
 fn pens(text: &str, size: f64) -> Vec<f32> {
@@ -54,10 +47,23 @@ fn pens(text: &str, size: f64) -> Vec<f32> {
     out
 }
 
-/// The decimal point of "80.84" at 13 px (the tick and peak label size at 100 dpi)
-/// stands on the digits' baseline: its lowest inked row is the digits' lowest row
-/// (DejaVu's zero and eight overshoot the baseline by 29/2048 em, 0.16 px here, so
-/// both reach the row just under it), and it is not raised.
+/// The lower edge of the ink in a column range, to a fraction of a pixel: the last
+/// inked row plus its coverage against the row above it (a glyph whose foot is a
+/// vertical stroke or a dot covers the last row by the fraction the baseline reaches
+/// into it).
+fn lower_edge(g: &[f32], w: usize, c0: usize, c1: usize) -> f32 {
+    let rows: Vec<f32> = (0..g.len() / w)
+        .map(|y| (c0..c1.min(w)).map(|x| g[y * w + x]).sum())
+        .collect();
+    let m = rows.iter().cloned().fold(0.0, f32::max);
+    let last = rows.iter().rposition(|&r| r > 0.02 * m).unwrap();
+    last as f32 + rows[last] / rows[last - 1].max(rows[last])
+}
+
+/// The decimal point of "80.84" at 13 px (the tick and peak label size at 100 dpi),
+/// and at 14, 17 and 39 px, stands on the digits' baseline, the font's ascent below
+/// the top of the box: the lower edges of the point's and the 4's ink are the baseline
+/// to 0.3 px (plotters drew the point a whole pixel higher).
 #[test]
 fn the_decimal_point_stands_on_the_digits_baseline() {
     for size in [13.0, 14.0, 17.0, 39.0] {
@@ -65,19 +71,12 @@ fn the_decimal_point_stands_on_the_digits_baseline() {
         let (w, _, g) = ink(text, size);
         let p = pens(text, size);
         let col = |i: usize| (p[i].floor() as usize, p[i + 1].ceil() as usize);
-        let bottom = |(a, b): (usize, usize)| *rows_with_ink(&g, w, a, b, 0.25).last().unwrap();
-        let (eight, point, four) = (bottom(col(0)), bottom(col(2)), bottom(col(4)));
-        let (_, _, ascent) = measure(text, size);
-        println!(
-            "{size} px: baseline at {ascent:.2}, lowest rows: 8 {eight}, . {point}, 4 {four}"
-        );
-        assert_eq!(point, four, "{size} px: the point is not on the 4's baseline");
-        assert!(
-            point.abs_diff(eight) <= 1,
-            "{size} px: the point and the 8 differ by more than the overshoot"
-        );
-        // The baseline itself: the point's ink ends on the row the baseline closes.
-        assert!((point as f32 - (ascent - 1.0)).abs() <= 1.0, "{size} px");
+        let edge = |(a, b): (usize, usize)| lower_edge(&g, w, a, b);
+        let (point, four) = (edge(col(2)), edge(col(4)));
+        let (_, _, baseline) = measure(text, size);
+        println!("{size} px: baseline {baseline:.2}, lower edge of . {point:.2}, of 4 {four:.2}");
+        assert!((point - baseline).abs() < 0.3, "{size} px: the point at {point}");
+        assert!((four - baseline).abs() < 0.3, "{size} px: the 4 at {four}");
     }
 }
 

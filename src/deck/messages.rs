@@ -477,6 +477,11 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "make DTOUT small enough (SAE J211-1 wants at least 10 samples per CFC hertz), or give the criterion another CFC (0: unfiltered)",
     ),
     (
+        "E294",
+        "*PLOT channel that the run does not write",
+        "give a CSV channel name of the run (docs/output-format.md: B<id>.ry, S<id>.force, E.kinetic, BM<id>.axial_force, ...); the message lists the nearest ones",
+    ),
+    (
         "E298",
         "time step DT above the critical step estimate",
         "reduce DT below the estimate (hsm info prints it and the element that limits it), or leave DT blank so that the step follows DTFRAC x the estimate",

@@ -7,6 +7,7 @@
 //! and flushes in `finish`. The files are described in docs/output-format.md and
 //! docs/plot-file.md.
 
+pub mod channel_names;
 pub mod channels;
 pub mod criteria;
 pub mod csv;

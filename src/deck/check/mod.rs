@@ -436,8 +436,11 @@ pub fn build(raw: Raw, source: &str, checks: super::Checks, sink: &mut Sink) -> 
         outputs,
         plots: raw
             .plots
-            .into_iter()
-            .map(|(channel, title)| PlotRequest { channel, title })
+            .iter()
+            .map(|(channel, title, _)| PlotRequest {
+                channel: channel.clone(),
+                title: title.clone(),
+            })
             .collect(),
         sections,
         criteria,
@@ -446,7 +449,32 @@ pub fn build(raw: Raw, source: &str, checks: super::Checks, sink: &mut Sink) -> 
     if let Some(loc) = dt_loc.filter(|_| checks.step) {
         step_above_critical(&model, &loc, sink);
     }
+    plot_channels(&model, &raw.plots, sink);
     sink.errors.is_empty().then_some(model)
+}
+
+/// E294: a `*PLOT` channel the run will not write (hsm-plot requests would find no
+/// column), with the nearest names it will write.
+fn plot_channels(model: &Model, plots: &[(String, String, Loc)], sink: &mut Sink) {
+    if plots.is_empty() {
+        return;
+    }
+    let names = crate::output::channel_names::channel_names(model);
+    for (channel, _, loc) in plots {
+        if names.iter().any(|n| n == channel) {
+            continue;
+        }
+        let near = crate::output::channel_names::nearest(channel, &names, 3);
+        sink.error(
+            "E294",
+            loc,
+            format!("*PLOT channel {channel} is not a channel of this run"),
+            format!(
+                "a CSV channel name (docs/output-format.md), e.g. the nearest: {}",
+                near.join(", ")
+            ),
+        );
+    }
 }
 
 /// E298: a time step DT from the deck above the critical step estimate of the model at

@@ -215,7 +215,8 @@ pub struct Raw {
     pub velocities: Vec<RawVelocity>,
     pub loads: Vec<RawLoad>,
     pub outputs: Vec<RawOutput>,
-    pub plots: Vec<(String, String)>,
+    /// (channel, title, where the channel is), checked against the run's channels.
+    pub plots: Vec<(String, String, Loc)>,
     pub frames: Vec<RawFrame>,
     pub beams: Vec<RawBeam>,
     pub springs6: Vec<RawSpring6>,

@@ -65,6 +65,7 @@ pub(super) fn plot(s: &Section, raw: &mut Raw, sink: &mut Sink) {
             missing(&f[0], "a CSV channel name in columns 1-30", sink);
             continue;
         }
-        raw.plots.push((ch, title));
+        let loc = f[0].value_loc();
+        raw.plots.push((ch, title, loc));
     }
 }
