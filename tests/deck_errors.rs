@@ -1163,7 +1163,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 99);
+    assert_eq!(seen, 100);
 }
 
 #[test]
