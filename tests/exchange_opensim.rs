@@ -17,7 +17,10 @@ fn euler_angles_rebuild_the_rotation() {
             * Rotation3::from_axis_angle(&Vector3::y_axis(), b)
             * Rotation3::from_axis_angle(&Vector3::z_axis(), c);
         let e = euler_xyz(r.matrix());
-        assert!((e - Vector3::new(a, b, c)).norm() < 1e-12, "{e} for ({a}, {b}, {c})");
+        assert!(
+            (e - Vector3::new(a, b, c)).norm() < 1e-12,
+            "{e} for ({a}, {b}, {c})"
+        );
     }
     // The change of axes is a proper rotation: deck y (left) is OpenSim -z.
     let t = to_opensim_axes();
@@ -34,7 +37,14 @@ fn the_fixture_body_kinematics_in_opensim_axes_and_units() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         &lines[..6],
-        ["two", "version=1", "nRows=2", "nColumns=13", "inDegrees=yes", "endheader"]
+        [
+            "two",
+            "version=1",
+            "nRows=2",
+            "nColumns=13",
+            "inDegrees=yes",
+            "endheader"
+        ]
     );
     assert_eq!(
         lines[6].split('\t').collect::<Vec<_>>(),
@@ -49,12 +59,21 @@ fn the_fixture_body_kinematics_in_opensim_axes_and_units() {
     // Body 2 at (0.2, 0, 0.45) in the deck: (0.2, 0.45, 0) in OpenSim; turned 30 deg
     // about the deck's y axis: -30 deg about OpenSim's z.
     let b2 = &row[7..13];
-    for (got, want) in b2.iter().zip([B2_MOVED[0], B2_MOVED[2], 0.0, 0.0, 0.0, -30.0]) {
+    for (got, want) in b2
+        .iter()
+        .zip([B2_MOVED[0], B2_MOVED[2], 0.0, 0.0, 0.0, -30.0])
+    {
         assert!((got - want).abs() < 1e-9, "{b2:?}");
     }
     // Scaled: a deck in mm and ms written in m and s.
     let text = body_kinematics(&plot, "two", 1e-3, 1e-3);
-    let row: Vec<f64> = text.lines().nth(8).unwrap().split('\t').map(|x| x.parse().unwrap()).collect();
+    let row: Vec<f64> = text
+        .lines()
+        .nth(8)
+        .unwrap()
+        .split('\t')
+        .map(|x| x.parse().unwrap())
+        .collect();
     assert!((row[0] - 1e-4).abs() < 1e-18 && (row[7] - 2e-4).abs() < 1e-15);
     assert!((row[12] + 30.0).abs() < 1e-9, "angles stay in degrees");
 }
@@ -68,13 +87,24 @@ fn hsm_export_writes_the_sto_file_and_asks_for_unknown_units() {
     let hsm = env!("CARGO_BIN_EXE_hsm");
     let run = dir.join("run");
     let o = std::process::Command::new(hsm)
-        .args(["run", deck.to_str().unwrap(), "-q", "-o", run.to_str().unwrap()])
+        .args([
+            "run",
+            deck.to_str().unwrap(),
+            "-q",
+            "-o",
+            run.to_str().unwrap(),
+        ])
         .output()
         .unwrap();
     assert!(o.status.success());
     let sto = dir.join("out/dri.sto");
     let o = std::process::Command::new(hsm)
-        .args(["export", run.to_str().unwrap(), "--opensim", sto.to_str().unwrap()])
+        .args([
+            "export",
+            run.to_str().unwrap(),
+            "--opensim",
+            sto.to_str().unwrap(),
+        ])
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
@@ -87,14 +117,24 @@ fn hsm_export_writes_the_sto_file_and_asks_for_unknown_units() {
     let bare = dir.join("bare.hsp");
     std::fs::write(
         &bare,
-        std::fs::read_to_string(&hsp).unwrap().replace("unit length m\n", "unit length L\n"),
+        std::fs::read_to_string(&hsp)
+            .unwrap()
+            .replace("unit length m\n", "unit length L\n"),
     )
     .unwrap();
     let o = std::process::Command::new(hsm)
-        .args(["export", bare.to_str().unwrap(), "--opensim", sto.to_str().unwrap()])
+        .args([
+            "export",
+            bare.to_str().unwrap(),
+            "--opensim",
+            sto.to_str().unwrap(),
+        ])
         .output()
         .unwrap();
     assert_eq!(o.status.code(), Some(2));
     let e = String::from_utf8_lossy(&o.stderr);
-    assert!(e.contains("'L'") && e.contains("--metres-per-length-unit"), "{e}");
+    assert!(
+        e.contains("'L'") && e.contains("--metres-per-length-unit"),
+        "{e}"
+    );
 }

@@ -14,7 +14,9 @@ fn written_names(deck: &Path, name: &str) -> Vec<String> {
     let _ = std::fs::remove_dir_all(&dir);
     hsm::solver::run::run_in_folder(&model, &dir, name, &mut |_, _| {}).unwrap();
     let mut out = vec![];
-    for f in ["bodies", "nodes", "springs", "energies", "elements", "sections"] {
+    for f in [
+        "bodies", "nodes", "springs", "energies", "elements", "sections",
+    ] {
         let Ok(text) = std::fs::read_to_string(dir.join(format!("{f}.csv"))) else {
             continue;
         };
@@ -32,13 +34,19 @@ fn written_names(deck: &Path, name: &str) -> Vec<String> {
 fn the_checked_channel_names_are_the_csv_headers_of_a_run() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let a = written_names(&root.join("decks/spring6_bushing.hsm"), "bushing");
-    assert!(a.iter().any(|n| n.starts_with("CS")), "coupled-spring channels");
+    assert!(
+        a.iter().any(|n| n.starts_with("CS")),
+        "coupled-spring channels"
+    );
     let b = written_names(
         &root.join("tests/decks/malformed/w325_cross_section_not_crossed.hsm"),
         "section",
     );
     assert!(b.contains(&"XS1.fx".to_string()), "{b:?}");
-    assert!(b.contains(&"B1.fx".to_string()), "reactions of the fixed body");
+    assert!(
+        b.contains(&"B1.fx".to_string()),
+        "reactions of the fixed body"
+    );
 }
 
 #[test]

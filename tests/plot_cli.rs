@@ -167,7 +167,12 @@ fn a_missing_channel_and_a_bad_size_are_explained() {
     let hsp = out.join("dri_step.hsp");
     // A folder that cannot be created: its parent is a file.
     let blocked = out.join("dri_step.lst").join("sub").join("a.png");
-    let (ok, _, se) = plot(&["config", hsp.to_str().unwrap(), "-o", blocked.to_str().unwrap()]);
+    let (ok, _, se) = plot(&[
+        "config",
+        hsp.to_str().unwrap(),
+        "-o",
+        blocked.to_str().unwrap(),
+    ]);
     assert!(!ok);
     assert!(
         se.contains("a.png: cannot create the folder") && se.contains("dri_step.lst/sub"),
@@ -261,7 +266,8 @@ fn output_folders_are_created_quiet_is_quiet_and_a_lost_deck_is_a_warning() {
     ]);
     assert!(ok, "{se}");
     assert!(
-        se.contains("hsm-plot: warning:") && se.contains("plotted.hsm it was run from is not found"),
+        se.contains("hsm-plot: warning:")
+            && se.contains("plotted.hsm it was run from is not found"),
         "{se}"
     );
 }

@@ -51,7 +51,10 @@ fn the_centre_camera_moves_with_the_mean_of_the_body_displacements() {
     let s = Scene::following(&p, f, &outlines(), Camera::Centre).unwrap();
     let mean = 0.5 * (s.bodies[0] + s.bodies[1]);
     let mean0 = 0.5 * (p.bodies[0].position + p.bodies[1].position);
-    assert!((mean - mean0).norm() < 1e-15, "the model's centre stays put");
+    assert!(
+        (mean - mean0).norm() < 1e-15,
+        "the model's centre stays put"
+    );
     assert_eq!(
         Camera::Body(1).displacement(&p, f).unwrap(),
         Vector3::new(2.0, 0.0, 0.0)
@@ -158,7 +161,10 @@ fn the_legend_goes_to_a_corner_without_data() {
     let rgb = canvas::render_rgb(&history(vec![run.clone()], Corner::Auto), &c).unwrap();
     let (x0, y0, x1, y1) = legend_box(&rgb, w, h);
     println!("legend box ({x0}, {y0}) .. ({x1}, {y1}) in {w} x {h}");
-    assert!(x0 > w / 2 && y1 < h / 2, "the legend is not in the upper right");
+    assert!(
+        x0 > w / 2 && y1 < h / 2,
+        "the legend is not in the upper right"
+    );
     // No run-coloured pixel in the box but its own sample line (20 px long).
     let colour = [RUN_COLOURS[0].0, RUN_COLOURS[0].1, RUN_COLOURS[0].2];
     let inside = (y0..=y1)
@@ -166,7 +172,10 @@ fn the_legend_goes_to_a_corner_without_data() {
         .filter(|&(x, y)| rgb[3 * (y * w + x)..3 * (y * w + x) + 3] == colour)
         .count();
     println!("run-coloured pixels in the legend box: {inside}");
-    assert!(inside <= 25 * 3, "the legend covers the curve ({inside} pixels)");
+    assert!(
+        inside <= 25 * 3,
+        "the legend covers the curve ({inside} pixels)"
+    );
     // Asked for, the upper left is where it goes, over the curve.
     let rgb = canvas::render_rgb(&history(vec![run], Corner::UpperLeft), &c).unwrap();
     let (x0, _, _, y1) = legend_box(&rgb, w, h);
@@ -176,7 +185,10 @@ fn the_legend_goes_to_a_corner_without_data() {
 #[test]
 fn known_scalings_name_their_unit() {
     assert_eq!(scaled_unit("rad".into(), 57.29578), "deg");
-    assert_eq!(scaled_unit("rad/s".into(), 180.0 / std::f64::consts::PI), "deg/s");
+    assert_eq!(
+        scaled_unit("rad/s".into(), 180.0 / std::f64::consts::PI),
+        "deg/s"
+    );
     assert_eq!(scaled_unit("s".into(), 1000.0), "ms");
     assert_eq!(scaled_unit("m".into(), 1000.0), "mm");
     assert_eq!(scaled_unit("m/s^2".into(), 1.0 / 9.80665), "g");
@@ -197,7 +209,10 @@ fn a_two_column_csv_is_named_by_its_value_column() {
     // The NBDL layout names the subject over its time column, as before.
     std::fs::write(&f, "PID 1635,,PID 1636,\n0,1,0,2\n").unwrap();
     let s = read_measured(&f).unwrap();
-    assert_eq!((s[0].label.as_str(), s[1].label.as_str()), ("PID 1635", "PID 1636"));
+    assert_eq!(
+        (s[0].label.as_str(), s[1].label.as_str()),
+        ("PID 1635", "PID 1636")
+    );
 }
 
 #[test]

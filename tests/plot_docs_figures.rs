@@ -13,18 +13,27 @@ fn every_figure_of_the_plotting_page_exists_at_its_default_size() {
     let expected = [
         ("images/config_nbdl_neck_1635.png", (1400, 1000)),
         // Five times (the default count) in two views.
-        ("images/sheet_nbdl_neck_1635.png", (300 * 5 + 60, 380 * 2 + 60)),
+        (
+            "images/sheet_nbdl_neck_1635.png",
+            (300 * 5 + 60, 380 * 2 + 60),
+        ),
         ("images/animate_nbdl_neck_1635.gif", (420, 520)),
         ("images/requests_nbdl_neck_1635/B10.ax.png", (1000, 640)),
     ];
     for (figure, size) in expected {
-        assert!(page.contains(&format!("]({figure})")), "the page shows {figure}");
-        let img = image::open(root.join("docs").join(figure))
-            .unwrap_or_else(|e| panic!("{figure}: {e}"));
+        assert!(
+            page.contains(&format!("]({figure})")),
+            "the page shows {figure}"
+        );
+        let img =
+            image::open(root.join("docs").join(figure)).unwrap_or_else(|e| panic!("{figure}: {e}"));
         assert_eq!((img.width(), img.height()), size, "{figure}");
         // Not blank: a tenth of a percent of the pixels at least are not white.
         let rgb = img.to_rgb8();
         let inked = rgb.pixels().filter(|p| p.0 != [255, 255, 255]).count();
-        assert!(inked * 1000 > rgb.len() / 3, "{figure}: {inked} inked pixels");
+        assert!(
+            inked * 1000 > rgb.len() / 3,
+            "{figure}: {inked} inked pixels"
+        );
     }
 }

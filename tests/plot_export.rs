@@ -6,10 +6,10 @@
 
 mod plot_common;
 use hsm::model::Vec3;
-use hsm::plot::scene::Camera;
 use hsm::plot::animation::{Animation, chosen_frames, delay_ms};
 use hsm::plot::canvas::Canvas;
 use hsm::plot::paraview::{self, Encoding, KIND_FAMILY, KIND_OUTLINE};
+use hsm::plot::scene::Camera;
 use hsm::plot::view::View;
 use image::AnimationDecoder;
 use plot_common::*;
@@ -53,16 +53,10 @@ fn the_vtu_holds_points_cells_velocities_and_element_forces() {
     let kinds = array(&vtu, "kind");
     assert_eq!(
         kinds,
-        vec![
-            0.0,
-            0.0,
-            1.0,
-            2.0,
-            KIND_FAMILY as f64,
-        ]
-        .into_iter()
-        .chain([KIND_OUTLINE as f64; 8])
-        .collect::<Vec<_>>()
+        vec![0.0, 0.0, 1.0, 2.0, KIND_FAMILY as f64,]
+            .into_iter()
+            .chain([KIND_OUTLINE as f64; 8])
+            .collect::<Vec<_>>()
     );
     assert_eq!(
         array(&vtu, "id"),
@@ -105,7 +99,10 @@ fn the_vtu_holds_points_cells_velocities_and_element_forces() {
     );
     assert_eq!(
         array(&vtu, "types"),
-        [1.0, 1.0, 1.0].into_iter().chain([3.0; 10]).collect::<Vec<_>>()
+        [1.0, 1.0, 1.0]
+            .into_iter()
+            .chain([3.0; 10])
+            .collect::<Vec<_>>()
     );
 }
 
@@ -252,7 +249,11 @@ mod vtk_spec_reader {
                 }
                 let (block, last) = (u64_at(data, offset + 8), u64_at(data, offset + 16));
                 if blocks > 0 {
-                    assert_eq!(raw.len(), block * (blocks - 1) + last, "{name}: block sizes");
+                    assert_eq!(
+                        raw.len(),
+                        block * (blocks - 1) + last,
+                        "{name}: block sizes"
+                    );
                 }
                 raw
             } else {
@@ -330,7 +331,9 @@ fn the_compressed_export_is_smaller_than_the_ascii_one() {
     let dir = temp_dir("paraview-sizes");
     let size = |e: Encoding, name: &str| {
         paraview::export(&plot, &outlines(), &dir, name, e).unwrap();
-        std::fs::metadata(dir.join(format!("{name}_0001.vtu"))).unwrap().len()
+        std::fs::metadata(dir.join(format!("{name}_0001.vtu")))
+            .unwrap()
+            .len()
     };
     let (a, c) = (size(Encoding::Ascii, "a"), size(Encoding::Compressed, "c"));
     println!("ASCII {a} bytes, compressed {c} bytes");

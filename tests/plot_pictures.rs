@@ -8,9 +8,9 @@ mod plot_common;
 use hsm::plot::canvas::{self, Canvas};
 use hsm::plot::configuration::{BODY, Extent, Layer, OUTLINE, Panel, PanelGeometry};
 use hsm::plot::font;
-use hsm::plot::text::CrispText;
 use hsm::plot::scene::{Camera, Scene};
 use hsm::plot::sheet::{self, Compare, Sheet};
+use hsm::plot::text::CrispText;
 use hsm::plot::view::View;
 use plot_common::*;
 use plotters::prelude::*;
@@ -95,8 +95,16 @@ fn each_body_centre_is_drawn_where_its_coordinates_put_it() {
 fn the_frame_is_not_blank_and_shows_every_kind_of_item() {
     let plot = plot_file();
     let views = [View::Side, View::Front, View::Top, View::OBLIQUE];
-    let s =
-        sheet::configuration(&plot, &outlines(), 0.1, &views, Compare::Superpose, 0, Camera::Fixed).unwrap();
+    let s = sheet::configuration(
+        &plot,
+        &outlines(),
+        0.1,
+        &views,
+        Compare::Superpose,
+        0,
+        Camera::Fixed,
+    )
+    .unwrap();
     assert_eq!(s.panels.len(), 4);
     let (px, _) = render(&s);
     let inked = px.inked() as f64 / (CANVAS.width * CANVAS.height) as f64;
@@ -242,7 +250,15 @@ fn a_sheet_has_a_panel_per_time_with_one_scale() {
     // Panels of one view show the same extent: the motion reads against fixed axes.
     assert_eq!(g[0].shown, g[1].shown);
     // A time outside the run is refused with the run's span.
-    let e = sheet::sheet(&plot, &outlines(), &[0.5], &[View::Side], true, Camera::Fixed).unwrap_err();
+    let e = sheet::sheet(
+        &plot,
+        &outlines(),
+        &[0.5],
+        &[View::Side],
+        true,
+        Camera::Fixed,
+    )
+    .unwrap_err();
     assert!(
         e.to_string()
             .contains("outside the run's frames (0 to 0.1 s)"),

@@ -75,7 +75,10 @@ fn the_decimal_point_stands_on_the_digits_baseline() {
         let (point, four) = (edge(col(2)), edge(col(4)));
         let (_, _, baseline) = measure(text, size);
         println!("{size} px: baseline {baseline:.2}, lower edge of . {point:.2}, of 4 {four:.2}");
-        assert!((point - baseline).abs() < 0.3, "{size} px: the point at {point}");
+        assert!(
+            (point - baseline).abs() < 0.3,
+            "{size} px: the point at {point}"
+        );
         assert!((four - baseline).abs() < 0.3, "{size} px: the 4 at {four}");
     }
 }
@@ -98,14 +101,21 @@ fn each_letter_starts_at_its_pen_position_plus_its_side_bearing() {
         let first = (0..w2)
             .find(|&x| {
                 (0..h2).any(|y| {
-                    let old = if x < w && y * w + x < a.len() { a[y * w + x] } else { 0.0 };
+                    let old = if x < w && y * w + x < a.len() {
+                        a[y * w + x]
+                    } else {
+                        0.0
+                    };
                     b[y * w2 + x] - old > 0.2
                 })
             })
             .unwrap();
         let bearing = f.h_side_bearing(f.glyph_id(c));
         let expected = p[k] + bearing;
-        println!("{c}: ink from column {first}, pen {:.2} + bearing {bearing:.2} = {expected:.2}", p[k]);
+        println!(
+            "{c}: ink from column {first}, pen {:.2} + bearing {bearing:.2} = {expected:.2}",
+            p[k]
+        );
         assert!(
             (first as f32 - expected).abs() <= 1.0,
             "{c}: ink starts at {first}, the metrics put it at {expected:.2}"
@@ -143,8 +153,14 @@ fn a_title_at_300_dpi_is_not_clipped_at_the_top() {
             .filter(|&x| rgb[3 * (y * canvas.width as usize + x)] < 200)
             .count()
     };
-    let inked: Vec<usize> = (0..canvas.height as usize).filter(|&y| row_ink(y) > 0).collect();
-    println!("title ink from row {} to {}", inked[0], inked.last().unwrap());
+    let inked: Vec<usize> = (0..canvas.height as usize)
+        .filter(|&y| row_ink(y) > 0)
+        .collect();
+    println!(
+        "title ink from row {} to {}",
+        inked[0],
+        inked.last().unwrap()
+    );
     assert!(inked.len() > 30, "the title is drawn");
     assert!(inked[0] >= 2, "the title's ink reaches row {}", inked[0]);
 }
@@ -170,13 +186,20 @@ fn text_anchors_place_the_box() {
     // H is symmetric in its advance box (equal side bearings in DejaVu Sans), so its ink
     // is centred; its cap height is centred about the box's centre less half the
     // difference of ascent and cap height to descent.
-    println!("ink columns {}..{}, centre {cx}", cols[0], cols.last().unwrap());
+    println!(
+        "ink columns {}..{}, centre {cx}",
+        cols[0],
+        cols.last().unwrap()
+    );
     assert!((cx - 200.0).abs() <= 1.0, "ink centred at {cx}");
     let f = font::face().as_scaled(PxScale::from(20.0));
     let (_, h, ascent) = measure("HH", 20.0);
     let top_of_box = 50.0 - 0.5 * h as f64;
     let baseline = top_of_box + ascent as f64;
     let bottom = *rows.last().unwrap() as f64 + 1.0;
-    println!("baseline {baseline:.2}, ink bottom {bottom}, descent {:.2}", f.descent());
+    println!(
+        "baseline {baseline:.2}, ink bottom {bottom}, descent {:.2}",
+        f.descent()
+    );
     assert!((bottom - baseline).abs() <= 1.0);
 }

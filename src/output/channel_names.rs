@@ -35,12 +35,20 @@ pub fn channel_names(model: &Model) -> Vec<String> {
     }
     for s in pick(&model.outputs.springs, model.springs.len()) {
         let id = model.springs[s].id;
-        out.extend(SPRING_CHANNELS.iter().map(|(c, _)| format!("{SPRING_PREFIX}{id}.{c}")));
+        out.extend(
+            SPRING_CHANNELS
+                .iter()
+                .map(|(c, _)| format!("{SPRING_PREFIX}{id}.{c}")),
+        );
     }
     out.extend(ENERGY_CHANNELS.iter().map(|(c, _)| format!("E.{c}")));
     for f in layouts(model) {
         for id in &f.ids {
-            out.extend(f.channels.iter().map(|c| format!("{}{id}.{}", f.prefix, c.name)));
+            out.extend(
+                f.channels
+                    .iter()
+                    .map(|c| format!("{}{id}.{}", f.prefix, c.name)),
+            );
         }
     }
     for s in &model.sections {

@@ -202,16 +202,23 @@ pub fn under_caption<DB: DrawingBackend>(
         (text, smallest)
     };
     // The caption's row keeps its nominal height, so that panels line up.
-    let row = area.estimate_text_size("Xg", &(FAMILY, nominal).into_text_style(area))
+    let row = area
+        .estimate_text_size("Xg", &(FAMILY, nominal).into_text_style(area))
         .map_or(0, |(_, h)| h);
     let pad = (row / 2).min(5) as i32;
-    let style = (FAMILY, size).into_text_style(area).pos(plotters::style::text_anchor::Pos::new(
-        plotters::style::text_anchor::HPos::Center,
-        plotters::style::text_anchor::VPos::Center,
-    ));
+    let style = (FAMILY, size)
+        .into_text_style(area)
+        .pos(plotters::style::text_anchor::Pos::new(
+            plotters::style::text_anchor::HPos::Center,
+            plotters::style::text_anchor::VPos::Center,
+        ));
     let (w, _) = area.dim_in_pixel();
-    area.draw(&Text::new(text, (w as i32 / 2, pad + row as i32 / 2), style))
-        .map_err(text_of)?;
+    area.draw(&Text::new(
+        text,
+        (w as i32 / 2, pad + row as i32 / 2),
+        style,
+    ))
+    .map_err(text_of)?;
     Ok(area.split_vertically(2 * pad + row as i32).1)
 }
 

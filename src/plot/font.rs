@@ -27,7 +27,8 @@ pub fn ensure_registered() {
 /// The bundled face, parsed once.
 pub fn face() -> &'static FontRef<'static> {
     FACE.get_or_init(|| {
-        FontRef::try_from_slice(FONT)
-            .unwrap_or_else(|_| panic!("the bundled font assets/fonts/DejaVuSans.ttf does not parse"))
+        FontRef::try_from_slice(FONT).unwrap_or_else(|_| {
+            panic!("the bundled font assets/fonts/DejaVuSans.ttf does not parse")
+        })
     })
 }

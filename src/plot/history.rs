@@ -193,8 +193,17 @@ impl History {
 impl History {
     /// Every label the legend lists, in its order.
     fn legend_labels(&self) -> Vec<String> {
-        let mut out: Vec<String> = self.band.iter().map(|b| format!("corridor: {}", b.label)).collect();
-        out.extend(self.measured.iter().chain(&self.runs).map(|s| s.label.clone()));
+        let mut out: Vec<String> = self
+            .band
+            .iter()
+            .map(|b| format!("corridor: {}", b.label))
+            .collect();
+        out.extend(
+            self.measured
+                .iter()
+                .chain(&self.runs)
+                .map(|s| s.label.clone()),
+        );
         out
     }
 
@@ -285,17 +294,16 @@ impl History {
         }
         // Room above: the top fy of the grown range lies above every sample.
         let top = points.iter().map(|p| p.1).fold(yr.0, f64::max);
-        let grown = (yr.0, yr.0 + (top - yr.0) / (1.0 - fy) + 0.02 * (yr.1 - yr.0));
+        let grown = (
+            yr.0,
+            yr.0 + (top - yr.0) / (1.0 - fy) + 0.02 * (yr.1 - yr.0),
+        );
         let (upper, c) = [Corner::UpperLeft, Corner::UpperRight]
             .iter()
             .map(|&c| (count(c, grown), c))
             .min_by_key(|(n, _)| *n)
             .unwrap_or((0, Corner::UpperLeft));
-        if upper < n {
-            (c, grown)
-        } else {
-            (corner, yr)
-        }
+        if upper < n { (c, grown) } else { (corner, yr) }
     }
 }
 

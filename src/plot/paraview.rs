@@ -178,8 +178,16 @@ impl Values {
                 .map(|c| c.iter().map(num).collect::<Vec<_>>().join(" "))
                 .collect::<Vec<_>>()
                 .join("\n          "),
-            Values::Int64(v) => v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" "),
-            Values::UInt8(v) => v.iter().map(|x| x.to_string()).collect::<Vec<_>>().join(" "),
+            Values::Int64(v) => v
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" "),
+            Values::UInt8(v) => v
+                .iter()
+                .map(|x| x.to_string())
+                .collect::<Vec<_>>()
+                .join(" "),
         }
     }
 }
@@ -289,12 +297,7 @@ pub fn grid(plot: &PlotFile, frame: &PlotFrame, outlines: &Outlines) -> Grid {
     let mut start: Vec<Vec3> = rest.bodies.clone();
     start.extend(&rest.nodes);
     start.extend(rest.outlines.iter().flatten());
-    let displacement: Vec<Vec3> = points
-        .iter()
-        .zip(&start)
-        .map(|(p, p0)| p - p0)
-        .collect();
-
+    let displacement: Vec<Vec3> = points.iter().zip(&start).map(|(p, p0)| p - p0).collect();
 
     let mut point_data = Vec::new();
     if !frame.body_velocities.is_empty() {
@@ -491,7 +494,10 @@ pub fn appended(g: &Grid, compress: bool) -> Vec<u8> {
             data.extend((raw.len() as u64).to_le_bytes());
             data.extend(&raw);
         }
-        (format!("format=\"appended\" offset=\"{offset}\""), String::new())
+        (
+            format!("format=\"appended\" offset=\"{offset}\""),
+            String::new(),
+        )
     });
     let mut out = s.into_bytes();
     out.extend(b"  <AppendedData encoding=\"raw\">\n   _");

@@ -66,7 +66,11 @@ impl Camera {
         let size = plot
             .bodies
             .iter()
-            .flat_map(|a| plot.bodies.iter().map(move |b| (a.position - b.position).norm()))
+            .flat_map(|a| {
+                plot.bodies
+                    .iter()
+                    .map(move |b| (a.position - b.position).norm())
+            })
             .fold(0.0, f64::max)
             .max(f64::MIN_POSITIVE);
         let still = |i: usize| {

@@ -220,6 +220,10 @@ pub fn drive(
 /// from the first step does not: a run ended at 139463 of 136533 steps, issue 17).
 pub fn time_progress(t: f64, end: f64) -> (u64, u64) {
     const OF: u64 = 1_000_000;
-    let f = if end > 0.0 { (t / end).clamp(0.0, 1.0) } else { 1.0 };
+    let f = if end > 0.0 {
+        (t / end).clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
     ((f * OF as f64).round() as u64, OF)
 }

@@ -39,7 +39,10 @@ fn plot_file(run: &Path) -> Result<PathBuf, String> {
     found.sort();
     match found.len() {
         1 => Ok(found.remove(0)),
-        0 => Err(format!("{}: no plot file (.hsp) in the folder", run.display())),
+        0 => Err(format!(
+            "{}: no plot file (.hsp) in the folder",
+            run.display()
+        )),
         _ => Err(format!(
             "{}: several plot files ({}): name the one to export",
             run.display(),
@@ -56,9 +59,8 @@ fn factor(label: &str, dim: Dimension, given: Option<f64>, flag: &str) -> Result
     match given {
         Some(k) if k.is_finite() && k > 0.0 => Ok(k),
         Some(k) => Err(format!("--{flag}: expected a positive number, found {k}")),
-        None => si_factor(label, dim).map_err(|e| {
-            format!("{e}: OpenSim needs SI units; give --{flag} (e.g. 0.001 for mm)")
-        }),
+        None => si_factor(label, dim)
+            .map_err(|e| format!("{e}: OpenSim needs SI units; give --{flag} (e.g. 0.001 for mm)")),
     }
 }
 
