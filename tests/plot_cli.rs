@@ -106,8 +106,8 @@ fn every_command_works_on_a_shipped_deck() {
     let (ok, so, se) = plot(&["requests", hsp]);
     assert!(ok, "{se}");
     assert!(
-        so.contains("wrote") || so.contains("asks for no plots"),
-        "{so}"
+        so.contains("wrote") || se.contains("asks for no plots"),
+        "{so}{se}"
     );
 
     let (ok, so, se) = plot(&["paraview", hsp]);
@@ -165,10 +165,17 @@ fn a_missing_channel_and_a_bad_size_are_explained() {
     assert!(!ok);
     assert!(se.contains("no channel B99.az in bodies.csv"), "{se}");
     let hsp = out.join("dri_step.hsp");
-    let (ok, _, se) = plot(&["config", hsp.to_str().unwrap(), "-o", "/nonexistent/a.png"]);
+    // A folder that cannot be created: its parent is a file.
+    let blocked = out.join("dri_step.lst").join("sub").join("a.png");
+    let (ok, _, se) = plot(&[
+        "config",
+        hsp.to_str().unwrap(),
+        "-o",
+        blocked.to_str().unwrap(),
+    ]);
     assert!(!ok);
     assert!(
-        se.contains("/nonexistent/a.png: the folder /nonexistent does not exist"),
+        se.contains("a.png: cannot create the folder") && se.contains("dri_step.lst/sub"),
         "{se}"
     );
     let (ok, _, se) = plot(&["config", "x.hsp", "--size", "800by600"]);
@@ -209,4 +216,58 @@ fn requests_with_the_plot_file_named_without_a_folder_reads_the_run_beside_it() 
     assert!(so.contains("wrote ./B2.az.png"), "{so}");
     let png = image::open(dir.join("B2.az.png")).unwrap();
     assert_eq!((png.width(), png.height()), (1000, 640));
+}
+
+/// Issue 17: `hsm-plot requests RUN.hsp -o img/requests` failed when the folder did not
+/// exist; every command now creates it (as `hsm run -o` and `paraview -o` do). `-q`
+/// prints no summary line; a run whose deck cannot be found warns that its outlines
+/// may be missing, on stderr.
+#[test]
+fn output_folders_are_created_quiet_is_quiet_and_a_lost_deck_is_a_warning() {
+    let dir = temp("folders");
+    let deck =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("decks/dri_step.hsm"))
+            .unwrap()
+            .replace(
+                "*END",
+                "*PLOT\nB2.az                         occupant acceleration\n*END",
+            );
+    std::fs::write(dir.join("plotted.hsm"), deck).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_hsm"))
+        .args(["run", "plotted.hsm", "-q", "-o", "run"])
+        .current_dir(&dir)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(o.stdout.is_empty(), "hsm run -q prints no summary");
+    let hsp = dir.join("run/plotted.hsp");
+    let hsp = hsp.to_str().unwrap();
+    let img = dir.join("img/requests");
+    let (ok, so, se) = plot(&["requests", hsp, "-o", img.to_str().unwrap()]);
+    assert!(ok, "{se}");
+    assert!(so.contains("B2.az.png"), "{so}");
+    assert!(image::open(img.join("B2.az.png")).is_ok());
+    let deep = dir.join("a/b/c/config.png");
+    let (ok, so, se) = plot(&["-q", "config", hsp, "-o", deep.to_str().unwrap()]);
+    assert!(ok, "{se}");
+    assert!(so.is_empty(), "-q: {so}");
+    assert!(deep.is_file());
+    // The deck (plotted.hsm, relative to where the run started) is found from here
+    // only by its name beside the run's folder: no warning.
+    assert!(!se.contains("warning"), "{se}");
+    // Moved away from its deck, the plot file cannot know about outlines: a warning.
+    let lost = temp("folders-lost");
+    std::fs::copy(dir.join("run/plotted.hsp"), lost.join("plotted.hsp")).unwrap();
+    let (ok, _, se) = plot(&[
+        "config",
+        lost.join("plotted.hsp").to_str().unwrap(),
+        "-o",
+        lost.join("c.png").to_str().unwrap(),
+    ]);
+    assert!(ok, "{se}");
+    assert!(
+        se.contains("hsm-plot: warning:")
+            && se.contains("plotted.hsm it was run from is not found"),
+        "{se}"
+    );
 }
