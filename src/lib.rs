@@ -10,6 +10,7 @@ pub mod curve;
 pub mod deck;
 pub mod elements;
 pub mod fit;
+pub mod limits;
 pub mod model;
 pub mod numeric;
 pub mod output;

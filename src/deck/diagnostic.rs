@@ -4,6 +4,7 @@
 
 use super::messages::remedy;
 use super::params::Params;
+use crate::limits::{ECHO_CHARS, echo_window, printable};
 use std::fmt;
 use std::rc::Rc;
 
@@ -40,8 +41,13 @@ pub struct Diagnostic {
     pub message: String,
     /// What would be accepted there.
     pub expected: String,
-    /// The card line as read (tabs shown as blanks).
+    /// The card line as shown (tabs as blanks, control characters escaped, a line
+    /// longer than `limits::ECHO_CHARS` cut to a window around the field).
     pub card_text: String,
+    /// Column and width of the caret within `card_text` (`column` and `width` unless
+    /// the line was cut or held escaped characters).
+    pub caret_column: usize,
+    pub caret_width: usize,
     /// The chain of `*INCLUDE` cards that brought `file` in, innermost first (empty for
     /// the main deck).
     pub included_from: Vec<IncludeSite>,
@@ -71,28 +77,37 @@ impl fmt::Display for Diagnostic {
             Severity::Error => "error",
             Severity::Warning => "warning",
         };
-        writeln!(f, "{kind}[{}]: {}", self.id, self.message)?;
+        // User text is echoed escaped and cut (limits::printable): a deck must not
+        // drive the terminal nor flood it.
+        let long = 8 * ECHO_CHARS;
+        let file = printable(&self.file, long);
+        writeln!(f, "{kind}[{}]: {}", self.id, printable(&self.message, long))?;
         if self.line == 0 {
-            writeln!(f, "  --> {}", self.file)?;
+            writeln!(f, "  --> {file}")?;
             if !self.card_text.is_empty() {
                 writeln!(f, "  = on the command line: {}", self.card_text)?;
             }
         } else {
             let num = self.line.to_string();
             let pad = " ".repeat(num.len());
-            writeln!(f, "{pad}--> {}:{}:{}", self.file, self.line, self.column)?;
+            writeln!(f, "{pad}--> {}:{}:{}", file, self.line, self.column)?;
             writeln!(f, "{pad} |")?;
             writeln!(f, "{num} | {}", self.card_text)?;
-            let col = self.column.max(1);
+            let col = self.caret_column.max(1);
             writeln!(
                 f,
                 "{pad} | {}{}",
                 " ".repeat(col - 1),
-                "^".repeat(self.width.max(1))
+                "^".repeat(self.caret_width.max(1))
             )?;
         }
         for site in &self.included_from {
-            writeln!(f, "  = included from {}:{}", site.file, site.line)?;
+            writeln!(
+                f,
+                "  = included from {}:{}",
+                printable(&site.file, long),
+                site.line
+            )?;
         }
         let field = if self.field.is_empty() {
             String::new()
@@ -103,7 +118,7 @@ impl fmt::Display for Diagnostic {
             writeln!(f, "  = card {}{field}", self.group)?;
         }
         if !self.expected.is_empty() {
-            writeln!(f, "  = expected: {}", self.expected)?;
+            writeln!(f, "  = expected: {}", printable(&self.expected, long))?;
         }
         if let Some(r) = remedy(self.id) {
             writeln!(f, "  = help: {r}")?;
@@ -126,7 +141,10 @@ impl fmt::Display for DeckErrors {
         for d in &all {
             writeln!(f, "{d}")?;
         }
-        let file = all.first().map(|d| d.main_file()).unwrap_or("deck");
+        let file = printable(
+            all.first().map(|d| d.main_file()).unwrap_or("deck"),
+            8 * ECHO_CHARS,
+        );
         let ne = self.errors.len();
         let nw = self.warnings.len();
         write!(
@@ -216,6 +234,8 @@ impl Sink {
         expected: String,
     ) -> Diagnostic {
         let src = self.sources.get(loc.source).or(self.sources.first());
+        let (card_text, caret_column, caret_width) =
+            echo_window(&loc.card_text, loc.column, loc.width);
         Diagnostic {
             id,
             severity,
@@ -228,7 +248,9 @@ impl Sink {
             field: loc.field.to_string(),
             message,
             expected,
-            card_text: loc.card_text.clone(),
+            card_text,
+            caret_column,
+            caret_width,
         }
     }
 

@@ -150,6 +150,47 @@ pub const CODES: &[(&str, &str, &str)] = &[
         "remove the *INCLUDE card that leads back to a file already being read",
     ),
     (
+        "E141",
+        "deck file larger than the size limit",
+        "split the deck into files of at most 268435456 bytes (256 MiB) with *INCLUDE",
+    ),
+    (
+        "E142",
+        "line longer than the line length limit",
+        "keep every line under 100000 bytes: cards end at column 80 (1000 in free format)",
+    ),
+    (
+        "E143",
+        "file ends inside a card (no line end after the last card)",
+        "the file was probably cut short: copy it again whole, or end its last card with a line end",
+    ),
+    ("E144", "deck in UTF-16", "save the deck as ASCII or UTF-8"),
+    (
+        "E145",
+        "more time steps than the step limit",
+        "at most 100000000 steps: lengthen DT, shorten TEND, or (DT blank) correct the mass or stiffness that makes the critical step so short",
+    ),
+    (
+        "E146",
+        "more output instants than the output limit",
+        "at most 10000000 instants per output: lengthen DTOUT, DTPRINT or DTPLOT, or shorten TEND",
+    ),
+    (
+        "E147",
+        "coordinate beyond the coordinate limit",
+        "coordinates of magnitude at most 1E15 deck length units: check the exponent and the units",
+    ),
+    (
+        "E148",
+        "count above the count limit",
+        "at most 1000000 (load steps, iterations, modes, frames)",
+    ),
+    (
+        "E149",
+        "curve with more points than the curve length limit",
+        "at most 1000000 points per curve: resample the curve",
+    ),
+    (
         "E190",
         "unknown pulse shape in NPTS",
         "write the point count (>= 2) or a pulse shape: HALFSINE, HAVERSINE, TRIANGLE, TRAPEZOID, STEP or RAMP",

@@ -71,6 +71,18 @@ pub fn read_file_with(path: &Path, checks: Checks) -> Result<Loaded, DeckErrors>
 /// Reads a deck file with checks and parameter overrides chosen.
 pub fn read_file_opts(path: &Path, opts: &ReadOptions) -> Result<Loaded, DeckErrors> {
     let name = path.display().to_string();
+    if let Ok(meta) = std::fs::metadata(path)
+        && meta.is_file()
+        && meta.len() > crate::limits::MAX_DECK_BYTES
+    {
+        // Not read at all: the size alone is the error (E141).
+        let mut sink = Sink::new(&name);
+        card::too_large(0, meta.len(), &mut sink);
+        return Err(DeckErrors {
+            errors: sink.errors,
+            warnings: sink.warnings,
+        });
+    }
     match std::fs::read(path) {
         Ok(bytes) => read_bytes_opts(&bytes, &name, opts),
         Err(e) => {
@@ -133,6 +145,18 @@ pub fn read_bytes_opts(
 ) -> Result<Loaded, DeckErrors> {
     let mut sink = Sink::new(file_name);
     let sections = card::sections(bytes, &mut sink);
+    // A main deck that is not read at all (too large, UTF-16) has only that to say:
+    // the missing *CONTROL and *TITLE would follow from it.
+    if sink
+        .errors
+        .iter()
+        .any(|d| matches!(d.id, "E141" | "E144") && d.included_from.is_empty())
+    {
+        return Err(DeckErrors {
+            errors: sink.errors,
+            warnings: Vec::new(),
+        });
+    }
     let params = params::read(&sections, &opts.overrides, &mut sink);
     sink.params = std::rc::Rc::new(params);
     let raw = groups::parse(&sections, &mut sink);

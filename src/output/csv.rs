@@ -43,18 +43,22 @@ pub struct CsvWriter<W: Write = BufWriter<File>> {
     springs: W,
     energies: W,
     sel: Option<Selection>,
+    /// The four files' paths, when they are files, for messages.
+    paths: Option<[std::path::PathBuf; 4]>,
 }
 
 impl CsvWriter<BufWriter<File>> {
     /// Creates (truncates) the four files in `dir`, which must exist.
     pub fn create(dir: &Path) -> io::Result<Self> {
         let open = |name: &str| super::create_file(&dir.join(name));
-        Ok(CsvWriter::new(
+        let mut w = CsvWriter::new(
             open(BODIES_CSV)?,
             open(NODES_CSV)?,
             open(SPRINGS_CSV)?,
             open(ENERGIES_CSV)?,
-        ))
+        );
+        w.paths = Some([BODIES_CSV, NODES_CSV, SPRINGS_CSV, ENERGIES_CSV].map(|n| dir.join(n)));
+        Ok(w)
     }
 }
 
@@ -99,6 +103,7 @@ impl<W: Write> CsvWriter<W> {
             springs,
             energies,
             sel: None,
+            paths: None,
         }
     }
 
@@ -108,10 +113,22 @@ impl<W: Write> CsvWriter<W> {
     }
 
     fn flush(&mut self) -> io::Result<()> {
-        self.bodies.flush()?;
-        self.nodes.flush()?;
-        self.springs.flush()?;
-        self.energies.flush()
+        let r = self.bodies.flush();
+        self.named(0, r)?;
+        let r = self.nodes.flush();
+        self.named(1, r)?;
+        let r = self.springs.flush();
+        self.named(2, r)?;
+        let r = self.energies.flush();
+        self.named(3, r)
+    }
+
+    /// An error of file `k` (bodies, nodes, springs, energies) naming the file.
+    fn named(&self, k: usize, r: io::Result<()>) -> io::Result<()> {
+        match (&self.paths, r) {
+            (Some(p), Err(e)) => Err(super::at_path(&p[k], e)),
+            (_, r) => r,
+        }
     }
 }
 
@@ -221,44 +238,60 @@ impl<W: Write> ResultSink for CsvWriter<W> {
         let t = state.time;
 
         let w = &mut self.bodies;
-        write!(w, "{t:e}")?;
-        for &(b, initial, constrained) in &sel.bodies {
-            let s = &state.bodies[b];
-            for i in 0..BODY_CHANNELS.len() {
-                write!(w, ",{:e}", body_value(i, s, &initial))?;
-            }
-            if constrained {
-                for i in 0..REACTION_CHANNELS.len() {
-                    write!(w, ",{:e}", reaction_value(i, s))?;
+        let r = (|| -> io::Result<()> {
+            write!(w, "{t:e}")?;
+            for &(b, initial, constrained) in &sel.bodies {
+                let s = &state.bodies[b];
+                for i in 0..BODY_CHANNELS.len() {
+                    write!(w, ",{:e}", body_value(i, s, &initial))?;
+                }
+                if constrained {
+                    for i in 0..REACTION_CHANNELS.len() {
+                        write!(w, ",{:e}", reaction_value(i, s))?;
+                    }
                 }
             }
-        }
-        writeln!(w)?;
+            writeln!(w)?;
+            Ok(())
+        })();
+        self.named(0, r)?;
 
         let w = &mut self.nodes;
-        write!(w, "{t:e}")?;
-        for &n in &sel.nodes {
-            for i in 0..NODE_CHANNELS.len() {
-                write!(w, ",{:e}", node_value(i, &state.nodes[n]))?;
+        let r = (|| -> io::Result<()> {
+            write!(w, "{t:e}")?;
+            for &n in &sel.nodes {
+                for i in 0..NODE_CHANNELS.len() {
+                    write!(w, ",{:e}", node_value(i, &state.nodes[n]))?;
+                }
             }
-        }
-        writeln!(w)?;
+            writeln!(w)?;
+            Ok(())
+        })();
+        self.named(1, r)?;
 
         let w = &mut self.springs;
-        write!(w, "{t:e}")?;
-        for &s in &sel.springs {
-            for i in 0..SPRING_CHANNELS.len() {
-                write!(w, ",{:e}", spring_value(i, &state.springs[s]))?;
+        let r = (|| -> io::Result<()> {
+            write!(w, "{t:e}")?;
+            for &s in &sel.springs {
+                for i in 0..SPRING_CHANNELS.len() {
+                    write!(w, ",{:e}", spring_value(i, &state.springs[s]))?;
+                }
             }
-        }
-        writeln!(w)?;
+            writeln!(w)?;
+            Ok(())
+        })();
+        self.named(2, r)?;
 
         let w = &mut self.energies;
-        write!(w, "{t:e}")?;
-        for i in 0..ENERGY_CHANNELS.len() {
-            write!(w, ",{:e}", energy_value(i, &state.energies))?;
-        }
-        writeln!(w)?;
+        let r = (|| -> io::Result<()> {
+            write!(w, "{t:e}")?;
+            for i in 0..ENERGY_CHANNELS.len() {
+                write!(w, ",{:e}", energy_value(i, &state.energies))?;
+            }
+            writeln!(w)?;
+            Ok(())
+        })();
+        self.named(3, r)?;
         Ok(())
     }
 

@@ -13,6 +13,7 @@ pub mod csv;
 pub mod elements_csv;
 pub mod families;
 pub mod listing;
+pub mod lock;
 pub mod modal;
 mod num;
 pub mod plotfile;
@@ -141,13 +142,18 @@ impl ResultSink for OutputFolder {
     }
 
     fn record(&mut self, state: &State, due: Due) -> io::Result<()> {
+        // The paths are made only on an error: a record allocates nothing.
         all([
-            self.listing.record(state, due),
+            self.listing
+                .record(state, due)
+                .map_err(|e| at_path(&self.listing_path(), e)),
             self.csv.record(state, due),
             self.elements.record(state, due),
             self.sections.record(state, due),
             self.criteria.record(state, due),
-            self.plot.record(state, due),
+            self.plot
+                .record(state, due)
+                .map_err(|e| at_path(&self.plot_path(), e)),
         ])
     }
 

@@ -23,13 +23,24 @@ pub enum RunError {
     Unstable(String),
     /// A static solution or an initial equilibrium found no equilibrium.
     Static(String),
+    /// A signal asked the run to stop (its number): it ended at a step boundary with
+    /// every file complete and the listing closed with the reason.
+    Interrupted(i32, String),
+    /// The model needs more steps than `limits::MAX_STEPS` (nothing was written).
+    Limit(String),
+    /// Another run holds the output folder (nothing was written).
+    Locked(String),
 }
 
 impl fmt::Display for RunError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             RunError::Io(e) => write!(f, "writing results failed: {e}"),
-            RunError::Unstable(m) | RunError::Static(m) => write!(f, "{m}"),
+            RunError::Unstable(m)
+            | RunError::Static(m)
+            | RunError::Interrupted(_, m)
+            | RunError::Limit(m)
+            | RunError::Locked(m) => write!(f, "{m}"),
         }
     }
 }
@@ -123,6 +134,22 @@ pub trait Integrator {
     }
 }
 
+/// A result file could not be written (a full disk, a file-size limit): the sink is
+/// still `finish`ed with the reason, so the listing and every other file are closed
+/// with what they hold and the listing says why the run stopped, when the disk lets it.
+fn close_after_write_error(
+    sink: &mut dyn ResultSink,
+    state: &State,
+    e: std::io::Error,
+) -> RunError {
+    let why = Termination::Failed(format!(
+        "writing results failed at t = {:.6e}: {e}",
+        state.time
+    ));
+    let _ = sink.finish(state, &why);
+    RunError::Io(e)
+}
+
 /// Runs `integrator` from its initial state to its last, writing into `sink`.
 pub fn drive(
     model: &Model,
@@ -144,6 +171,8 @@ pub fn drive(
         .map(|interval| Schedule::new(interval, 0));
     let mut termination = Termination::Normal;
     let mut failure: Option<fn(String) -> RunError> = None;
+    let mut interrupted = None;
+    let mut steps: u64 = 0;
     loop {
         let t = integrator.time();
         let tolerance = integrator.due_tolerance();
@@ -168,9 +197,35 @@ pub fn drive(
         }
         if any {
             integrator.fill_state(&mut state);
-            sink.record(&state, due)?;
+            if let Err(e) = sink.record(&state, due) {
+                return Err(close_after_write_error(sink, &state, e));
+            }
         }
         if integrator.finished() {
+            break;
+        }
+        if let Some(signal) = super::interrupt::requested() {
+            integrator.fill_state(&mut state);
+            termination = Termination::Failed(format!(
+                "INTERRUPTED by {} at t = {:.6e}, after step {steps}: the results up to this state are complete",
+                super::interrupt::signal_name(signal),
+                state.time
+            ));
+            interrupted = Some(signal);
+            break;
+        }
+        steps += 1;
+        if steps > crate::limits::MAX_STEPS {
+            integrator.fill_state(&mut state);
+            termination = Termination::Failed(format!(
+                "the step limit of {} steps was reached at t = {:.6e} before the end time {:.6e}: the step fell below the floor TEND / {} = {:.4e} (lengthen DT or DTOUT, or look for the element that stiffened)",
+                crate::limits::MAX_STEPS,
+                state.time,
+                sol.end_time,
+                crate::limits::MAX_STEPS,
+                sol.end_time / crate::limits::MAX_STEPS as f64
+            ));
+            failure = Some(RunError::Unstable);
             break;
         }
         let until = schedules
@@ -184,8 +239,10 @@ pub fn drive(
             failure = Some(kind);
             break;
         }
-        if let Some((t, dt)) = integrator.step_change() {
-            sink.time_step(t, dt)?;
+        if let Some((t, dt)) = integrator.step_change()
+            && let Err(e) = sink.time_step(t, dt)
+        {
+            return Err(close_after_write_error(sink, &state, e));
         }
         let (done, of) = integrator.progress();
         progress(done, of);
@@ -199,6 +256,9 @@ pub fn drive(
     let (step_notes, warnings) = (integrator.step_notes(), integrator.warnings());
     sink.notes(&step_notes, &warnings)?;
     sink.finish(&state, &termination)?;
+    if let (Some(signal), Termination::Failed(m)) = (interrupted, &termination) {
+        return Err(RunError::Interrupted(signal, m.clone()));
+    }
     match (termination, failure) {
         (Termination::Normal, _) => Ok(RunReport {
             summary,

@@ -10,6 +10,7 @@ pub mod dormand_prince;
 pub mod driver;
 pub mod evaluator;
 pub mod explicit;
+pub mod interrupt;
 pub mod linearised;
 pub mod modal;
 pub mod newmark;

@@ -45,12 +45,40 @@ pub fn summary(model: &Model) -> Summary {
     }
 }
 
-/// Steps to reach `end` (the last step ends on or after it).
+/// Steps to reach `end` (the last step ends on or after it); `u64::MAX` for a step
+/// that is not positive or a count beyond it (the deck check, E145, and `step_limit`
+/// refuse such a run).
 pub fn steps_for(end: f64, dt: f64) -> u64 {
-    if dt.is_nan() || dt <= 0.0 || !dt.is_finite() {
-        return 0;
+    let n = crate::limits::steps_needed(end, dt);
+    if n >= u64::MAX as f64 {
+        return u64::MAX;
     }
-    (end / dt - 1e-9).ceil().max(0.0) as u64
+    (n - 1e-9).ceil().max(0.0) as u64
+}
+
+/// The run-time form of E145: a time integration whose step at t = 0 needs more than
+/// `limits::MAX_STEPS` steps does not start (the deck check bounds the step from the
+/// element estimates; the system estimate may be lower still).
+pub fn step_limit(model: &Model, summary: &Summary) -> Result<(), RunError> {
+    if !matches!(
+        model.solution.analysis,
+        Analysis::Explicit { .. } | Analysis::Implicit(_)
+    ) {
+        return Ok(());
+    }
+    let end = model.solution.end_time;
+    let dt = summary.time_step.used;
+    let steps = crate::limits::steps_needed(end, dt);
+    let max = crate::limits::MAX_STEPS;
+    if steps > max as f64 {
+        return Err(RunError::Limit(format!(
+            "{}: the time step {dt:.4e} needs {steps:.4e} steps to TEND = {end:.4e}, more than the limit of {max} (error E145): the step floor is TEND / {max} = {:.4e}; lengthen DT, shorten TEND, or correct the mass or stiffness that makes the critical step {:.4e} so short",
+            model.source,
+            end / max as f64,
+            summary.time_step.system
+        )));
+    }
+    Ok(())
 }
 
 /// Run `model` to its end time (or through its load steps), writing into `sink`.
@@ -63,6 +91,7 @@ pub fn run(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunReport, RunError> {
     let summary = summary(model);
+    step_limit(model, &summary)?;
     let mut integrator: Box<dyn Integrator + '_> = match model.solution.analysis {
         Analysis::Static(request) => Box::new(Static::new(model, &request, &summary)),
         Analysis::Implicit(request) => Box::new(Implicit::new(model, &request, &summary)),
@@ -109,6 +138,18 @@ pub fn run_in_folder_with(
     listing: crate::output::listing::ListingOptions,
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<Outcome, RunError> {
+    std::fs::create_dir_all(dir).map_err(|e| {
+        RunError::Io(std::io::Error::new(
+            e.kind(),
+            format!("cannot create the output folder {}: {e}", dir.display()),
+        ))
+    })?;
+    // Held until this function returns: a second run into `dir` stops before writing.
+    let _lock =
+        crate::output::lock::FolderLock::acquire(dir, &model.source).map_err(|e| match e {
+            crate::output::lock::LockError::Io(e) => RunError::Io(e),
+            held => RunError::Locked(held.to_string()),
+        })?;
     if let Analysis::Modal(request) = model.solution.analysis {
         let result = super::modal::modal_about(model, request.equilibrium.as_ref())
             .map_err(|e| RunError::Static(format!("modal analysis: {e}")))?;

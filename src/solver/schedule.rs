@@ -29,18 +29,45 @@ impl Schedule {
 
     /// Due at t, within `tolerance` (a step's round-off)? Moves past t when it is.
     pub fn due(&mut self, t: f64, tolerance: f64) -> bool {
-        let mut due = false;
-        while self.next_time() <= t + tolerance {
-            self.next += 1;
-            due = true;
+        if self.next_time() > t + tolerance {
+            return false;
         }
-        due
+        // Past every multiple up to t at once: a loop over them would take 1e295
+        // turns for an interval of 1e-300 (issue 18).
+        let passed = ((t + tolerance) / self.interval).floor();
+        let mut next = if passed < u64::MAX as f64 {
+            (passed as u64)
+                .saturating_add(1)
+                .max(self.next.saturating_add(1))
+        } else {
+            u64::MAX
+        };
+        // Round-off of the division: the multiple itself decides.
+        while next > self.next.saturating_add(1)
+            && (next - 1) as f64 * self.interval > t + tolerance
+        {
+            next -= 1;
+        }
+        while next < u64::MAX && next as f64 * self.interval <= t + tolerance {
+            next += 1;
+        }
+        self.next = next;
+        true
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::Schedule;
+
+    #[test]
+    fn an_interval_of_1e_300_is_passed_without_a_loop_over_its_multiples() {
+        let mut s = Schedule::new(1e-300, 0);
+        assert!(s.due(0.0, 0.0));
+        assert!(s.due(1e-5, 0.0));
+        assert_eq!(s.next, u64::MAX);
+        assert!(s.due(2e-5, 0.0));
+    }
 
     #[test]
     fn due_at_each_multiple_once_and_never_without_an_interval() {
@@ -51,6 +78,11 @@ mod tests {
             .collect();
         assert_eq!(due, [true, false, true, false, true, false]);
         assert!((s.next_time() - 0.3).abs() < 1e-15);
+        // Many multiples passed in one step: all at once, the next one after t.
+        let mut s = Schedule::new(1e-3, 0);
+        assert!(s.due(0.0, 0.0));
+        assert!(s.due(0.0105, 1e-12));
+        assert!((s.next_time() - 0.011).abs() < 1e-15);
         for interval in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             let mut s = Schedule::new(interval, 0);
             assert!(!s.due(1e9, 0.0), "{interval}");

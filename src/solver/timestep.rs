@@ -573,6 +573,16 @@ pub fn estimate(model: &Model) -> TimeStepEstimate {
     }
 }
 
+/// An upper bound of the step the explicit integration uses with DT blank, cheaply:
+/// DTFRAC times the smallest single-element estimate (the system estimate can only
+/// lower it), as `auto_step` rounds it. For the step-count limit of the deck check.
+pub fn element_bound(model: &Model) -> f64 {
+    let lin = Linearisation::new(model);
+    let spring = element_estimate(&lin).0;
+    let family = family_estimate(&lin).0;
+    auto_step(model, spring.min(family))
+}
+
 /// `dt_fraction` of `limit`, rounded down to divide the end time into whole steps. A
 /// model without springs or elements has no limit (`limit` infinite): its rigid bodies
 /// then step at the output interval, which resolves what the results show.

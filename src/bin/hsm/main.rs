@@ -45,8 +45,9 @@ enum Command {
         /// With several decks: the folder that holds each deck's <deck stem>.out.
         #[arg(short, long)]
         output: Option<PathBuf>,
-        /// Worker threads for element loops of large models (0: one per core).
-        #[arg(long, default_value_t = 0)]
+        /// Worker threads for element loops of large models (0: one per core; at
+        /// most 1024).
+        #[arg(long, default_value_t = 0, value_parser = thread_count)]
         threads: usize,
         /// No progress bar.
         #[arg(short, long)]
@@ -101,8 +102,52 @@ impl SetArgs {
     }
 }
 
+/// `--threads`: a count from 0 to `limits::MAX_THREADS` (a pool of 100000 threads
+/// took minutes to start, issue 18).
+fn thread_count(text: &str) -> Result<usize, String> {
+    let max = hsm::limits::MAX_THREADS;
+    match text.trim().parse::<usize>() {
+        Ok(n) if n <= max => Ok(n),
+        Ok(n) => Err(format!(
+            "{n} threads is above the limit of {max}; give at most {max}, or 0 for one per core"
+        )),
+        Err(_) => Err(format!(
+            "`{}` is not a thread count; give an integer from 0 (one per core) to {max}",
+            hsm::limits::printable(text, hsm::limits::ECHO_CHARS)
+        )),
+    }
+}
+
+/// SIGINT and SIGTERM (and SIGHUP) stop a run at its next step boundary, its files
+/// complete and its listing closed with the reason (`solver::interrupt`); a second
+/// signal while the first is served ends the program at once, as by default.
+fn stop_on_signals() {
+    use signal_hook::consts::{SIGHUP, SIGINT, SIGTERM};
+    use std::sync::Arc;
+    use std::sync::atomic::AtomicBool;
+    let again = Arc::new(AtomicBool::new(false));
+    for sig in [SIGINT, SIGTERM, SIGHUP] {
+        let _ = signal_hook::flag::register_conditional_default(sig, again.clone());
+        let _ = signal_hook::flag::register(sig, again.clone());
+        let _ = signal_hook::flag::register_usize(
+            sig,
+            hsm::solver::interrupt::stop_flag(),
+            sig as usize,
+        );
+    }
+}
+
+/// The exit status of a signal's stop: 128 + its number, as a shell reports a process
+/// the signal ended (130 for SIGINT, 143 for SIGTERM).
+pub(crate) fn signal_status(signal: i32) -> u8 {
+    (128 + signal.clamp(1, 127)) as u8
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    if matches!(cli.command, Command::Run { .. }) {
+        stop_on_signals();
+    }
     match cli.command {
         Command::Criteria(args) => criteria::run(*args),
         Command::Rate(a) => rate::run(a),
@@ -133,10 +178,12 @@ fn main() -> ExitCode {
         Command::Info { deck, set } => {
             match load(&deck, &set.options(deck::Checks { step: false })) {
                 Some(l) => {
-                    print!(
-                        "{}",
-                        summary_text(&l.model, &hsm::solver::summary(&l.model))
-                    );
+                    let summary = hsm::solver::summary(&l.model);
+                    if let Err(e) = hsm::solver::run::step_limit(&l.model, &summary) {
+                        eprintln!("error: {e}");
+                        return ExitCode::from(2);
+                    }
+                    print!("{}", summary_text(&l.model, &summary));
                     ExitCode::SUCCESS
                 }
                 None => ExitCode::from(2),
@@ -339,6 +386,19 @@ fn run_into(
             }
             (0, text)
         }
+        Err(hsm::solver::RunError::Interrupted(signal, m)) => {
+            let _ = writeln!(
+                text,
+                "{}: {m}\nresults up to the interruption are complete in {}",
+                deck.display(),
+                dir.display()
+            );
+            (signal_status(signal), text)
+        }
+        Err(e @ (hsm::solver::RunError::Limit(_) | hsm::solver::RunError::Locked(_))) => {
+            let _ = writeln!(text, "error: {e}");
+            (2, text)
+        }
         Err(e) if matches!(model.solution.analysis, hsm::model::Analysis::Modal(_)) => {
             let _ = writeln!(text, "error: {}: {e}", deck.display());
             (1, text)
@@ -440,7 +500,7 @@ fn summary_text(model: &Model, s: &Summary) -> String {
     let mut out = format!(
         "{title}\n\
          bodies {nb} ({free} free, {cons} constrained), secondary nodes {nn}, springs {ns}, curves {nc}\n",
-        title = model.title,
+        title = hsm::limits::printable(&model.title, 8 * hsm::limits::ECHO_CHARS),
         nb = model.bodies.len(),
         free = s.free_bodies,
         cons = s.constrained_bodies,

@@ -45,6 +45,21 @@ pub fn include(card: &Card, out: &mut Vec<Section>, open: &mut Vec<PathBuf>, sin
         );
         return;
     }
+    if let Ok(meta) = std::fs::metadata(&path)
+        && meta.len() > crate::limits::MAX_DECK_BYTES
+    {
+        sink.error(
+            "E141",
+            &loc,
+            format!(
+                "the included file {name} has {} bytes, more than the limit of {}",
+                meta.len(),
+                crate::limits::MAX_DECK_BYTES
+            ),
+            "included files of at most 268435456 bytes each",
+        );
+        return;
+    }
     let bytes = match std::fs::read(&path) {
         Ok(b) => b,
         Err(e) => {

@@ -135,13 +135,20 @@ pub(super) fn file_sections(
     let mut orphan_reported = false;
     let mut ended = false;
     let mut end_warned = false;
-    let mut lines: Vec<&[u8]> = bytes.split(|&b| b == b'\n').collect();
-    if lines.last().is_some_and(|l| l.is_empty()) {
-        lines.pop();
-    }
-    for (i, raw) in lines.into_iter().enumerate() {
+    let Some(bytes) = super::encoding::deck_bytes(source, bytes, sink) else {
+        return;
+    };
+    let lines = super::encoding::split_lines(bytes);
+    let count = lines.len();
+    for (i, (raw, terminated)) in lines.into_iter().enumerate() {
         let line = i + 1;
-        let raw = raw.strip_suffix(b"\r").unwrap_or(raw);
+        if raw.len() > crate::limits::MAX_LINE_BYTES {
+            super::encoding::line_too_long(source, line, raw, sink);
+            continue;
+        }
+        if i + 1 == count && !terminated {
+            super::encoding::unterminated_last_card(source, line, raw, sink);
+        }
         let (decoded, invalid_utf8) = match std::str::from_utf8(raw) {
             Ok(s) => (s.to_string(), false),
             Err(_) => (String::from_utf8_lossy(raw).into_owned(), true),
@@ -208,7 +215,10 @@ pub(super) fn file_sections(
             let tail = &chars[last..];
             if let Some(f) = tail.iter().position(|&c| c != ' ') {
                 let l = tail.iter().rposition(|&c| c != ' ').unwrap_or(f);
-                let shown = tail[f..=l].iter().collect::<String>();
+                let shown = crate::limits::printable(
+                    &tail[f..=l].iter().collect::<String>(),
+                    crate::limits::ECHO_CHARS,
+                );
                 let (message, expected) = if free {
                     (
                         format!(

@@ -4,6 +4,7 @@ mod criteria;
 mod cross_sections;
 mod elements;
 mod filters;
+mod limits;
 mod refs;
 mod surfaces;
 
@@ -371,6 +372,7 @@ pub fn build(raw: Raw, source: &str, checks: super::Checks, sink: &mut Sink) -> 
     let ctl = raw.control?;
     let end = ctl.end_time?;
     let dt_loc = ctl.dt_loc.clone();
+    let card1_locs = ctl.card1_locs.clone();
     let bodies = raw
         .primaries
         .iter()
@@ -443,7 +445,8 @@ pub fn build(raw: Raw, source: &str, checks: super::Checks, sink: &mut Sink) -> 
         criteria,
         parameters: Vec::new(),
     };
-    if let Some(loc) = dt_loc.filter(|_| checks.step) {
+    limits::check(&model, &card1_locs, sink);
+    if let Some(loc) = dt_loc.filter(|_| checks.step && sink.errors.is_empty()) {
         step_above_critical(&model, &loc, sink);
     }
     sink.errors.is_empty().then_some(model)

@@ -59,6 +59,7 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         end_time: None,
         dt: None,
         dt_loc: None,
+        card1_locs: Vec::new(),
         dt_fraction: Solution::DT_FRACTION,
         dt_tolerance: Solution::DT_TOLERANCE,
         print: None,
@@ -88,6 +89,7 @@ pub(super) fn control(s: &Section, raw: &mut Raw, sink: &mut Sink) {
     let mode = card3.map(|card| solution_mode(card, sink));
     c.analysis = mode.flatten().unwrap_or_default();
     let f = split(card, G, CONTROL1, false, sink);
+    c.card1_locs = f.iter().map(|x| x.value_loc()).collect();
     if matches!(mode, Some(None) | Some(Some(Analysis::Modal(_)))) && f[0].is_blank() {
         // Not used by a modal analysis; the plot files' frames span one cycle.
         c.end_time = Some(1.0);

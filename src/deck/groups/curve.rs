@@ -25,6 +25,21 @@ pub(super) fn curve(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         return;
     }
     let npts = match f[1].int(sink) {
+        V::Val(n) if n as u64 > crate::limits::MAX_CURVE_POINTS as u64 => {
+            sink.error(
+                "E149",
+                &f[1].value_loc(),
+                format!(
+                    "NPTS = {n} is above the limit of {} points",
+                    crate::limits::MAX_CURVE_POINTS
+                ),
+                format!(
+                    "a point count from 2 to {}",
+                    crate::limits::MAX_CURVE_POINTS
+                ),
+            );
+            None
+        }
         V::Val(n) if n >= 2 => Some(n as usize),
         V::Val(n) => {
             range(
@@ -54,6 +69,22 @@ pub(super) fn curve(s: &Section, raw: &mut Raw, sink: &mut Sink) {
         shape: None,
     };
     for card in &s.cards[1..] {
+        if c.x.len() >= crate::limits::MAX_CURVE_POINTS {
+            sink.error(
+                "E149",
+                &card.whole(G),
+                format!(
+                    "curve has more than {} points (the cards from here on are not read)",
+                    crate::limits::MAX_CURVE_POINTS
+                ),
+                format!(
+                    "at most {} points per curve",
+                    crate::limits::MAX_CURVE_POINTS
+                ),
+            );
+            c.complete = false;
+            break;
+        }
         let p = split(card, G, CURVE_PTS, false, sink);
         let last = p.iter().rposition(|x| !x.is_blank() || x.spoiled);
         let Some(last) = last else { continue };

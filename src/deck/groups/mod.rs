@@ -59,6 +59,9 @@ pub struct Control {
     pub dt: Option<f64>,
     /// Where DT is written (for the model-level check of the step, E298).
     pub dt_loc: Option<Loc>,
+    /// Where each field of card 1 is written (TEND, DT, DTFRAC, DTPRINT, DTOUT,
+    /// DTPLOT, DTTOL), for the resource limits (E145, E146).
+    pub card1_locs: Vec<Loc>,
     pub dt_fraction: f64,
     pub dt_tolerance: f64,
     pub print: Option<f64>,

@@ -11,6 +11,20 @@ use crate::model::{Mat3, Vec3};
 /// Three coordinates (blank = 0); None when one is unreadable.
 pub(super) fn coords(f: &[Field], sink: &mut Sink) -> Option<Vec3> {
     let v: Vec<Option<f64>> = f.iter().map(|x| opt_real(x, 0.0, sink)).collect();
+    let limit = crate::limits::MAX_COORDINATE;
+    for (x, field) in v.iter().zip(f) {
+        if let Some(x) = x
+            && x.abs() > limit
+        {
+            sink.error(
+                "E147",
+                &field.value_loc(),
+                format!("coordinate {x:e} is beyond the limit of {limit:e} in magnitude"),
+                format!("a coordinate between -{limit:e} and {limit:e} deck length units"),
+            );
+            return None;
+        }
+    }
     Some(Vec3::new(v[0]?, v[1]?, v[2]?))
 }
 

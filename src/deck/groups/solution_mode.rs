@@ -10,6 +10,18 @@ use crate::model::{Analysis, ImplicitRequest, ModalRequest, RungeKuttaRequest, S
 /// An integer >= 1, or `default` when blank (E113 below 1).
 fn count(f: &Field, name: &str, default: usize, what: &str, sink: &mut Sink) -> usize {
     match f.int(sink) {
+        V::Val(n) if n > crate::limits::MAX_COUNT => {
+            sink.error(
+                "E148",
+                &f.value_loc(),
+                format!(
+                    "{name} = {n} is above the limit of {}",
+                    crate::limits::MAX_COUNT
+                ),
+                format!("{what}, at most {}", crate::limits::MAX_COUNT),
+            );
+            default
+        }
         V::Val(n) if n >= 1 => n as usize,
         V::Val(n) => {
             range(f, format!("{name} = {n} must be >= 1"), what, sink);
