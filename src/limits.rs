@@ -66,6 +66,22 @@ pub fn printable(text: &str, max: usize) -> String {
     out
 }
 
+/// A message of several lines made safe to print: line breaks kept, other control
+/// characters escaped, each line cut to `4 * ECHO_CHARS` characters and the whole to
+/// 40 lines (10 MB of echoed CSV field must not become 10 MB of messages).
+pub fn printable_message(text: &str) -> String {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out: Vec<String> = lines
+        .iter()
+        .take(40)
+        .map(|l| printable(l, 4 * ECHO_CHARS))
+        .collect();
+    if lines.len() > 40 {
+        out.push(format!("... ({} more lines)", lines.len() - 40));
+    }
+    out.join("\n")
+}
+
 /// Control characters escaped, nothing cut (for text already cut to a window).
 pub fn escaped(text: &str) -> String {
     let mut out = String::with_capacity(text.len());

@@ -268,7 +268,10 @@ fn main() -> ExitCode {
     match run(cli.command) {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("hsm-plot: {e}");
+            eprintln!(
+                "hsm-plot: {}",
+                hsm::limits::printable_message(&e.to_string())
+            );
             ExitCode::from(2)
         }
     }

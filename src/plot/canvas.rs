@@ -58,6 +58,9 @@ pub fn titled<DB: DrawingBackend>(
     title: &str,
     size: f64,
 ) -> Result<DrawingArea<DB, Shift>, String> {
+    // A title is one readable line: a 10 MB title line took minutes to lay out per
+    // frame (issue 18). Control characters are shown escaped.
+    let title = &crate::limits::printable(title, crate::limits::ECHO_CHARS);
     let mut size = canvas.text(size);
     let room = area.dim_in_pixel().0 as f64 - 2.0 * canvas.text(10.0);
     if let Ok((w, _)) =

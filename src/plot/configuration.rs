@@ -180,6 +180,28 @@ pub fn under_caption<DB: DrawingBackend>(
         .map_err(text_of)
 }
 
+/// An extent the axes can be drawn over: finite, of positive length, and within
+/// `limits::MAX_COORDINATE` of the origin. Beyond that the axis's tick search never ends
+/// (a span that overflows to infinity, issue 18) or its ticks cannot be told apart.
+pub fn drawable(shown: &Extent, caption: &str) -> Result<(), String> {
+    let limit = crate::limits::MAX_COORDINATE;
+    let ends = [shown.u.0, shown.u.1, shown.v.0, shown.v.1];
+    let ok = ends.iter().all(|x| x.is_finite() && x.abs() <= limit)
+        && shown.u.1 > shown.u.0
+        && shown.v.1 > shown.v.0;
+    if ok {
+        return Ok(());
+    }
+    Err(format!(
+        "panel `{}`: the picture would span {:e} to {:e} across and {:e} to {:e} up (length units): positions beyond {limit:e} from the origin cannot be drawn (a run gone unstable?): draw a time before they appear",
+        crate::limits::printable(caption, crate::limits::ECHO_CHARS),
+        shown.u.0,
+        shown.u.1,
+        shown.v.0,
+        shown.v.1
+    ))
+}
+
 /// The largest scale (pixels per length unit) at which `extent` fits a plotting area.
 pub fn fit_scale(extent: &Extent, size: (f64, f64)) -> f64 {
     let du = (extent.u.1 - extent.u.0).max(f64::MIN_POSITIVE);
@@ -230,6 +252,7 @@ pub fn draw_panel<DB: DrawingBackend>(
         u: (cu - 0.5 * w / scale, cu + 0.5 * w / scale),
         v: (cv - 0.5 * h / scale, cv + 0.5 * h / scale),
     };
+    drawable(&shown, &panel.caption)?;
     let (xl, yl) = panel.view.axis_labels(unit);
     let (xd, yd) = (
         decimals(shown.u.1 - shown.u.0),

@@ -167,6 +167,10 @@ impl History {
                 (a.min(y), b.max(y))
             });
         let fix = |(a, b): (f64, f64)| {
+            // A span that overflows (values near f64::MAX) would send the axis's tick
+            // search into an endless loop (issue 18): the range is held to half of it.
+            let half = 0.5 * f64::MAX;
+            let (a, b) = (a.max(-half), b.min(half));
             if !(a.is_finite() && b.is_finite()) {
                 (0.0, 1.0)
             } else if b > a {

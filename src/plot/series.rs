@@ -88,7 +88,11 @@ fn number(
         PlotError::format(
             path,
             line,
-            format!("expected a number for {}, found '{}'", what(), s.trim()),
+            format!(
+                "expected a number for {}, found '{}'",
+                what(),
+                crate::limits::printable(s.trim(), crate::limits::ECHO_CHARS)
+            ),
         )
     })
 }

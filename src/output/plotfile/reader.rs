@@ -268,6 +268,20 @@ impl<R: BufRead> Parser<R> {
                     let f = self.fields(rest, "frame", &["step", "time"])?;
                     let step = self.integer(f[0], "the frame's step")?;
                     let time = self.number(f[1], "the frame's time")?;
+                    let index = frames.len() + 1;
+                    if !time.is_finite() {
+                        return Err(self.err(format!(
+                            "frame {index} (step {step}) has the time {time}, not a finite number"
+                        )));
+                    }
+                    if let Some(last) = frames.last().map(|f: &PlotFrame| f.time)
+                        && time < last
+                    {
+                        return Err(self.err(format!(
+                            "frame {index} (step {step}) at t = {time:e} comes after frame {} at t = {last:e}: frames must be in time order",
+                            index - 1
+                        )));
+                    }
                     let header = Header {
                         version,
                         bodies: &bodies,
@@ -635,10 +649,8 @@ impl<R: BufRead> Parser<R> {
 }
 
 /// Quotes at most 40 characters of a bad input in a message.
+/// Text of the file echoed in a message: 40 characters at most, control characters
+/// escaped (a plot file must not drive the terminal).
 fn shorten(s: &str) -> String {
-    let mut out: String = s.chars().take(40).collect();
-    if s.chars().count() > 40 {
-        out.push_str("...");
-    }
-    out
+    crate::limits::printable(s, 40)
 }
