@@ -46,6 +46,78 @@ fn read_corpus(name: &str) -> Result<Loaded, hsm::deck::DeckErrors> {
 
 const CASES: &[Case] = &[
     (
+        "e142_line_too_long",
+        "E142",
+        11,
+        1,
+        "",
+        "",
+        "line of 100001 bytes, longer than the limit of 100000 (the line is skipped)",
+    ),
+    (
+        "e143_cut_last_card",
+        "E143",
+        13,
+        8,
+        "",
+        "",
+        "the file ends inside this card: no line end after it, so the file may have been cut short and its last value cut with it",
+    ),
+    (
+        "e144_utf16",
+        "E144",
+        1,
+        1,
+        "",
+        "",
+        "the deck is UTF-16 (little-endian) text, not ASCII or UTF-8: every other byte is 0",
+    ),
+    (
+        "e145_too_many_steps",
+        "E145",
+        5,
+        16,
+        "*CONTROL",
+        "DT",
+        "time step 1.0000e-10 (DT from the deck) needs 1.0000e10 steps to TEND = 1.0000e0, more than the limit of 100000000: the step floor is TEND / 100000000 = 1.0000e-8",
+    ),
+    (
+        "e146_too_many_outputs",
+        "E146",
+        5,
+        43,
+        "*CONTROL",
+        "DTOUT",
+        "DTOUT = 1.0000e-9 asks for 1.0000e9 output instants to TEND = 1.0000e0, more than the limit of 10000000 (and every step lands on one)",
+    ),
+    (
+        "e147_coordinate_limit",
+        "E147",
+        9,
+        17,
+        "*PRIMARY NODE",
+        "X",
+        "coordinate 1e16 is beyond the limit of 1e15 in magnitude",
+    ),
+    (
+        "e148_count_limit",
+        "E148",
+        6,
+        8,
+        "*CONTROL",
+        "NSTEPS",
+        "NSTEPS = 2000000 is above the limit of 1000000",
+    ),
+    (
+        "e149_curve_too_long",
+        "E149",
+        15,
+        14,
+        "*CURVE",
+        "NPTS",
+        "NPTS = 2000000 is above the limit of 1000000 points",
+    ),
+    (
         "e101_bad_real",
         "E101",
         9,
@@ -1154,7 +1226,7 @@ fn every_error_deck_gives_exactly_its_error() {
         check(&e.errors[0], c);
         seen += 1;
     }
-    assert_eq!(seen, 99);
+    assert_eq!(seen, 107);
 }
 
 #[test]
@@ -1174,8 +1246,9 @@ fn every_warning_deck_reads_with_exactly_its_warning() {
 fn every_documented_id_has_a_corpus_deck() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/decks/malformed");
     for &(id, _, _) in hsm::deck::CODES {
-        if id == "E001" {
-            continue; // an unreadable file: tested below
+        if matches!(id, "E001" | "E141") {
+            // An unreadable file, and a file over 256 MiB: tested below.
+            continue;
         }
         assert!(CASES.iter().any(|c| c.1 == id), "{id} has no case");
         let prefix = id.to_ascii_lowercase();
@@ -1397,4 +1470,23 @@ fn references_to_missing_things_in_every_group() {
     assert!(read_str(&deck, "order.hsm").is_ok());
     let d = only_error(&format!("{BASE}*SECONDARY NODE\n5,6,0,0,1\n6,1,0,0,1\n"));
     assert_eq!((d.id, d.line, d.field.as_str()), ("E205", 9, "PID"));
+}
+
+/// E141: a deck file over the size limit is refused by its size, unread. The file is
+/// sparse (set_len), so it takes no disk space.
+#[test]
+fn deck_file_over_256_mib_is_refused_unread() {
+    let dir = std::env::temp_dir().join(format!("hsm-e141-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("huge.hsm");
+    let f = std::fs::File::create(&path).unwrap();
+    f.set_len(hsm::limits::MAX_DECK_BYTES + 1).unwrap();
+    let e = read_file(&path).unwrap_err();
+    assert_eq!(e.errors.len(), 1, "{e}");
+    assert_eq!(e.errors[0].id, "E141");
+    assert_eq!(
+        e.errors[0].message,
+        "the deck file has 268435457 bytes, more than the limit of 268435456"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -5,74 +5,8 @@
 use hsm::deck::read_bytes;
 use std::path::Path;
 
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
-
-const ALPHABET: &[u8] =
-    b" 0123456789.,+-eEdD*$\t\n\r\xff\xc3\xa9xyzPRIMARYNODESPRINGCURVEBEAMDISCFRAMESOLID3SPRING6MUSCLEHYDRODYNAMICJOINTACTUATOR_";
-
-fn mutate(rng: &mut Rng, src: &[u8]) -> Vec<u8> {
-    let mut v = src.to_vec();
-    for _ in 0..1 + rng.below(8) {
-        match rng.below(7) {
-            0 => v.truncate(rng.below(v.len() + 1)),
-            1 if !v.is_empty() => {
-                let i = rng.below(v.len());
-                v[i] = ALPHABET[rng.below(ALPHABET.len())];
-            }
-            2 => {
-                let i = rng.below(v.len() + 1);
-                v.insert(i, ALPHABET[rng.below(ALPHABET.len())]);
-            }
-            3 if !v.is_empty() => {
-                let i = rng.below(v.len());
-                let n = rng.below(40).min(v.len() - i);
-                v.drain(i..i + n);
-            }
-            4 => {
-                // Duplicate or drop a whole line.
-                let lines: Vec<&[u8]> = v.split(|&b| b == b'\n').collect();
-                let k = rng.below(lines.len());
-                let mut out = Vec::new();
-                let dup = rng.below(2) == 0;
-                for (i, l) in lines.iter().enumerate() {
-                    if i == k && !dup {
-                        continue;
-                    }
-                    out.extend_from_slice(l);
-                    out.push(b'\n');
-                    if i == k {
-                        out.extend_from_slice(l);
-                        out.push(b'\n');
-                    }
-                }
-                v = out;
-            }
-            5 => {
-                let i = rng.below(v.len() + 1);
-                let junk: Vec<u8> = (0..rng.below(120))
-                    .map(|_| (rng.next() & 0xff) as u8)
-                    .collect();
-                v.splice(i..i, junk);
-            }
-            _ => {
-                let i = rng.below(v.len() + 1);
-                v.splice(i..i, b"9999999999999999999999,1e999,-0,".iter().copied());
-            }
-        }
-    }
-    v
-}
+mod fuzz_support;
+use fuzz_support::{ALPHABET, Rng, mutate};
 
 fn read_all(dir: &Path) -> Vec<Vec<u8>> {
     let mut v: Vec<_> = std::fs::read_dir(dir)
@@ -107,14 +41,19 @@ fn mutated_decks_never_panic() {
     let mut failures = 0usize;
     for i in 0..8000 {
         let src = &seeds[i % seeds.len()];
-        let deck = mutate(&mut rng, src);
+        let deck = mutate(&mut rng, src, &[]);
         let r = std::panic::catch_unwind(|| read_bytes(&deck, "fuzz.hsm"));
         match r {
             Ok(Ok(_)) => {}
             Ok(Err(e)) => {
-                // Every error is located and renders.
+                // Every error is located and renders, with no control byte but the
+                // line breaks (issue 18: a deck must not drive the terminal).
                 assert!(!e.errors.is_empty());
-                let _ = e.to_string();
+                let text = e.to_string();
+                assert!(
+                    !text.bytes().any(|b| (b < 0x20 && b != b'\n') || b == 0x7f),
+                    "control byte in {text:?}"
+                );
             }
             Err(_) => {
                 failures += 1;

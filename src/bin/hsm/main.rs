@@ -143,7 +143,16 @@ pub(crate) fn signal_status(signal: i32) -> u8 {
     (128 + signal.clamp(1, 127)) as u8
 }
 
+/// A file-size limit (`ulimit -f`) raises SIGXFSZ, whose default action kills the
+/// program mid-row; with a handler the write fails with EFBIG instead, and the run
+/// names the file and closes its listing (issue 18).
+fn survive_file_size_limit() {
+    let ignored = std::sync::Arc::new(std::sync::atomic::AtomicBool::new(false));
+    let _ = signal_hook::flag::register(signal_hook::consts::SIGXFSZ, ignored);
+}
+
 fn main() -> ExitCode {
+    survive_file_size_limit();
     let cli = Cli::parse();
     if matches!(cli.command, Command::Run { .. }) {
         stop_on_signals();

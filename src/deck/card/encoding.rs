@@ -31,7 +31,7 @@ pub(super) fn deck_bytes<'a>(source: usize, bytes: &'a [u8], sink: &mut Sink) ->
     if let Some(order) = utf16(bytes) {
         sink.error(
             "E144",
-            &file_loc(source, 0, 0, String::new()),
+            &file_loc(source, 1, 1, first_line_utf16(bytes, order)),
             format!(
                 "the deck is UTF-16 ({order}) text, not ASCII or UTF-8: every other byte is 0"
             ),
@@ -40,6 +40,24 @@ pub(super) fn deck_bytes<'a>(source: usize, bytes: &'a [u8], sink: &mut Sink) ->
         return None;
     }
     Some(bytes.strip_prefix(UTF8_BOM).unwrap_or(bytes))
+}
+
+/// The first line of UTF-16 text, decoded, for the diagnostic to show.
+fn first_line_utf16(bytes: &[u8], order: &str) -> String {
+    let units: Vec<u16> = bytes
+        .chunks_exact(2)
+        .map(|p| {
+            if order == "big-endian" {
+                u16::from_be_bytes([p[0], p[1]])
+            } else {
+                u16::from_le_bytes([p[0], p[1]])
+            }
+        })
+        .skip_while(|&u| u == 0xFEFF)
+        .take_while(|&u| u != u16::from(b'\n') && u != u16::from(b'\r'))
+        .take(crate::limits::ECHO_CHARS)
+        .collect();
+    String::from_utf16_lossy(&units)
 }
 
 /// E141 for a file of `len` bytes.
