@@ -12,9 +12,10 @@ pub const MAX_STEPS: u64 = 100_000_000;
 /// TEND / DTPLOT (each CSV row, listing table row and plot frame is one).
 pub const MAX_OUTPUTS: u64 = 10_000_000;
 
-/// Largest deck file (each file, includes counted one by one) in bytes: 256 MiB, some
-/// 1.5 million springs.
-pub const MAX_DECK_BYTES: u64 = 256 << 20;
+/// Largest deck file (each file, includes counted one by one) in bytes: 64 MiB, some
+/// 750 000 springs. The reader takes some 32 bytes of memory per byte of deck (a deck of
+/// 200 000 springs, 17.6 MB, peaked at 550 MB), so a deck at the limit stays near 2 GB.
+pub const MAX_DECK_BYTES: u64 = 64 << 20;
 
 /// Longest line of a deck file (comment lines included) in bytes.
 pub const MAX_LINE_BYTES: usize = 100_000;
@@ -52,16 +53,14 @@ pub fn steps_needed(end: f64, dt: f64) -> f64 {
 /// of the rest, so that a hostile deck can neither drive the terminal nor flood it.
 pub fn printable(text: &str, max: usize) -> String {
     let mut out = String::new();
-    let mut shown = 0usize;
     let mut chars = text.chars();
-    for c in chars.by_ref() {
+    for (shown, c) in chars.by_ref().enumerate() {
         if shown >= max {
             let rest = 1 + chars.count();
             out.push_str(&format!("... ({rest} more characters)"));
             return out;
         }
         push_escaped(&mut out, c);
-        shown += 1;
     }
     out
 }

@@ -1247,7 +1247,7 @@ fn every_documented_id_has_a_corpus_deck() {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/decks/malformed");
     for &(id, _, _) in hsm::deck::CODES {
         if matches!(id, "E001" | "E141") {
-            // An unreadable file, and a file over 256 MiB: tested below.
+            // An unreadable file, and a file over 64 MiB: tested below.
             continue;
         }
         assert!(CASES.iter().any(|c| c.1 == id), "{id} has no case");
@@ -1486,7 +1486,7 @@ fn deck_file_over_256_mib_is_refused_unread() {
     assert_eq!(e.errors[0].id, "E141");
     assert_eq!(
         e.errors[0].message,
-        "the deck file has 268435457 bytes, more than the limit of 268435456"
+        "the deck file has 67108865 bytes, more than the limit of 67108864"
     );
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -55,7 +55,7 @@ fn plot_target(bytes: &[u8]) {
     let Ok(plot) = parse_plot_file(bytes, std::path::Path::new("fuzz.hsp")) else {
         return;
     };
-    if plot.frames.is_empty() || bytes.len() % 4 != 0 {
+    if plot.frames.is_empty() || !bytes.len().is_multiple_of(4) {
         return;
     }
     let outlines = Outlines::default();

@@ -265,18 +265,25 @@ fn threads_100000_is_refused_at_once() {
 #[test]
 fn deck_cut_inside_its_last_number_is_an_error() {
     let text = dri_step();
-    let cut = text[..text.find("*OUTPUT").unwrap()].trim_end();
-    // "0.001" of the last card cut to "0.0".
-    let cut = &cut[..cut.len() - 2];
+    // The deck up to its last *PRESCRIBED MOTION card, whose TSF field is `0.001`, cut
+    // inside that number to `0.0` and without a line end, as a copy that stopped there.
+    let whole = text[..text.find("*OUTPUT").unwrap()].trim_end();
+    let at = whole.rfind("0.001").unwrap() + 3;
     let path = scratch("cut").join("cut.hsm");
-    std::fs::write(&path, cut).unwrap();
+    std::fs::write(&path, &whole[..at]).unwrap();
     let e = input_error_everywhere(&path, "E143");
     assert!(e.contains("cut.hsm:40:"), "{e}");
-    // The same deck with its line end is whole.
-    std::fs::write(&path, format!("{}001\n", cut)).unwrap();
+    // The same card whole, with its line end, reads.
+    std::fs::write(&path, format!("{whole}\n")).unwrap();
     let mut c = hsm();
     c.arg("check").arg(&path);
-    assert_eq!(within(c, DEADLINE).status.code(), Some(0));
+    let o = within(c, DEADLINE);
+    assert_eq!(
+        o.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
 }
 
 #[test]

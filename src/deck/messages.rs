@@ -152,7 +152,7 @@ pub const CODES: &[(&str, &str, &str)] = &[
     (
         "E141",
         "deck file larger than the size limit",
-        "split the deck into files of at most 268435456 bytes (256 MiB) with *INCLUDE",
+        "split the deck into files of at most 67108864 bytes (64 MiB) with *INCLUDE",
     ),
     (
         "E142",

@@ -56,7 +56,7 @@ pub fn include(card: &Card, out: &mut Vec<Section>, open: &mut Vec<PathBuf>, sin
                 meta.len(),
                 crate::limits::MAX_DECK_BYTES
             ),
-            "included files of at most 268435456 bytes each",
+            "included files of at most 67108864 bytes (64 MiB) each",
         );
         return;
     }

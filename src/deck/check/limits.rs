@@ -24,18 +24,19 @@ pub fn least_steps(model: &Model) -> Option<(f64, f64)> {
 pub(super) fn check(model: &Model, locs: &[Loc], sink: &mut Sink) {
     let sol = &model.solution;
     let at = |k: usize| locs.get(k).or(locs.first());
-    if let (Some((steps, dt)), Some(loc)) = (least_steps(model), at(1)) {
-        if steps > MAX_STEPS as f64 {
-            let floor = sol.end_time / MAX_STEPS as f64;
-            let (loc, how) = if sol.dt.is_some() {
-                (loc, "DT from the deck")
-            } else {
-                (
-                    at(0).unwrap_or(loc),
-                    "DT blank: DTFRAC x the smallest element estimate",
-                )
-            };
-            sink.error(
+    if let (Some((steps, dt)), Some(loc)) = (least_steps(model), at(1))
+        && steps > MAX_STEPS as f64
+    {
+        let floor = sol.end_time / MAX_STEPS as f64;
+        let (loc, how) = if sol.dt.is_some() {
+            (loc, "DT from the deck")
+        } else {
+            (
+                at(0).unwrap_or(loc),
+                "DT blank: DTFRAC x the smallest element estimate",
+            )
+        };
+        sink.error(
                 "E145",
                 loc,
                 format!(
@@ -44,7 +45,6 @@ pub(super) fn check(model: &Model, locs: &[Loc], sink: &mut Sink) {
                 ),
                 format!("a time step of at least {floor:.4e}, or a shorter TEND"),
             );
-        }
     }
     if matches!(sol.analysis, Analysis::Static(_) | Analysis::Modal(_)) {
         return;
