@@ -34,7 +34,8 @@ base deck
 *PRESCRIBED MOTION
          2         3         1         5
 *CURVE
-{curve}"
+{curve}
+"
     )
 }
 

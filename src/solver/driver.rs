@@ -159,6 +159,8 @@ pub fn drive(
     progress: &mut dyn FnMut(u64, u64),
 ) -> Result<RunReport, RunError> {
     let mut state = integrator.new_state();
+    // The stop flag is made on first use: here, so that the loop allocates nothing.
+    let _ = super::interrupt::requested();
     let sol = &model.solution;
     sink.begin(model, &summary)?;
     if let Err(f) = integrator.start() {
