@@ -320,6 +320,7 @@ fn ten_mb_line_gives_a_few_lines_of_diagnostics() {
         "{} bytes of diagnostics",
         o.stderr.len()
     );
+    let _ = std::fs::remove_dir_all(d.parent().unwrap());
 }
 
 #[test]
@@ -337,6 +338,7 @@ fn ten_mb_field_past_column_80_is_cut_in_its_message() {
         "{} bytes of diagnostics",
         o.stderr.len()
     );
+    let _ = std::fs::remove_dir_all(d.parent().unwrap());
 }
 
 #[test]
@@ -612,6 +614,7 @@ fn ten_mb_title_line_animates_in_seconds() {
     let o = within(c, DEADLINE);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(o.stderr.len() + o.stdout.len() < 4000);
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]
