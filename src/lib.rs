@@ -11,6 +11,7 @@ pub mod deck;
 pub mod elements;
 pub mod exchange;
 pub mod fit;
+pub mod limits;
 pub mod model;
 pub mod numeric;
 pub mod output;
