@@ -16,6 +16,7 @@ mod fuzz_support;
 use fuzz_support::{Report, campaign, deck_seeds, plot_seeds};
 use hsm::output::plotfile::parse_plot_file;
 use hsm::plot::outline::Outlines;
+use hsm::plot::scene::Camera;
 use hsm::plot::sheet::{Compare, configuration, sheet};
 use hsm::plot::view::View;
 use hsm::plot::{Canvas, Picture};
@@ -74,12 +75,19 @@ fn plot_target(bytes: &[u8]) {
         &[View::Side],
         Compare::Superpose,
         0,
-        None,
+        Camera::default_for(&plot),
     ) {
         let root = SVGBackend::with_string(&mut svg, (240, 160)).into_drawing_area();
         let _ = s.draw(&root, &canvas);
     }
-    if let Ok(s) = sheet(&plot, &outlines, &[first, last], &[View::Front], true, None) {
+    if let Ok(s) = sheet(
+        &plot,
+        &outlines,
+        &[first, last],
+        &[View::Front],
+        true,
+        Camera::Centre,
+    ) {
         let mut svg = String::new();
         let root = SVGBackend::with_string(&mut svg, (240, 160)).into_drawing_area();
         let _ = s.draw(&root, &canvas);

@@ -420,7 +420,7 @@ fn run_into(
         }
         Err(hsm::solver::RunError::Interrupted(signal, m)) => {
             let _ = writeln!(
-                text,
+                text.err,
                 "{}: {m}\nresults up to the interruption are complete in {}",
                 deck.display(),
                 dir.display()
@@ -428,7 +428,7 @@ fn run_into(
             (signal_status(signal), text)
         }
         Err(e @ (hsm::solver::RunError::Limit(_) | hsm::solver::RunError::Locked(_))) => {
-            let _ = writeln!(text, "error: {e}");
+            let _ = writeln!(text.err, "error: {e}");
             (2, text)
         }
         Err(e) if matches!(model.solution.analysis, hsm::model::Analysis::Modal(_)) => {
