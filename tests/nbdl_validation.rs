@@ -243,6 +243,33 @@ fn nbdl_volunteer_decks_keep_their_ratings_peaks_and_ranges_of_motion() {
             cells.join(" | ")
         );
     }
+    // Peaks inside the volunteers' mean +- 2 SD: the head rotation for every volunteer,
+    // and 14 of the 20 peaks in all at the calibration (asserted: at least 13).
+    let mut inside = 0;
+    for (i, &(_, _, name)) in PEAKS.iter().enumerate() {
+        let (m, sd) = mean_sd(
+            &results
+                .iter()
+                .map(|r| r.measured_peaks[i].1)
+                .collect::<Vec<_>>(),
+        );
+        for (pid, r) in PIDS.iter().zip(&results) {
+            let ok = (r.run_peaks[i].1 - m).abs() <= 2.0 * sd;
+            inside += usize::from(ok);
+            if i == 3 && !ok {
+                failures.push(format!(
+                    "PID {pid}: {name} {:.1} outside {m:.1} +- 2 x {sd:.1}",
+                    r.run_peaks[i].1
+                ));
+            }
+        }
+    }
+    println!("peaks inside the band: {inside} of 20");
+    if inside < 13 {
+        failures.push(format!(
+            "{inside} of 20 peaks inside the volunteers' band (13 or more expected)"
+        ));
+    }
     println!();
     for (pid, r) in PIDS.iter().zip(&results) {
         println!(
