@@ -180,6 +180,9 @@ pub fn under_caption<DB: DrawingBackend>(
     canvas: &Canvas,
     caption: &str,
 ) -> Result<DrawingArea<DB, Shift>, String> {
+    // Cut to a readable line first: the fitting below measures the text once per
+    // character it drops (a plot file's 10 MB title took it minutes, issue 18).
+    let caption = &crate::limits::printable(caption, crate::limits::ECHO_CHARS);
     let nominal = caption_size(canvas);
     let smallest = canvas.text(11.0);
     let room = area.dim_in_pixel().0 as f64 - canvas.text(8.0);
