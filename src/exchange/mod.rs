@@ -1,4 +1,5 @@
 //! Results in the formats other tools read: OpenSim storage files of body kinematics
-//! (`opensim`). docs/exchange.md describes them.
+//! (`opensim`) and ISO-MME test folders (`iso_mme`). docs/exchange.md describes them.
 
+pub mod iso_mme;
 pub mod opensim;
