@@ -7,6 +7,7 @@ mod criteria;
 mod export;
 mod filter;
 mod fit;
+mod import_iso;
 mod rate;
 mod run_criteria;
 mod run_many;
@@ -82,6 +83,8 @@ enum Command {
     Filter(filter::FilterArgs),
     /// A finished run's results in other tools' formats: OpenSim body kinematics (.sto).
     Export(export::ExportArgs),
+    /// An ISO-MME channel (a measured pulse) as a deck's *CURVE group on stdout.
+    ImportIso(import_iso::ImportIsoArgs),
     /// Run every case of a parameter study (TOML study file, docs/studies.md), or a shard
     /// of it, gather its summary, or write Slurm scripts for a cluster.
     Sweep(Box<sweep::SweepArgs>),
@@ -113,6 +116,7 @@ fn main() -> ExitCode {
         Command::Fit(a) => fit::run(a),
         Command::Filter(a) => filter::run(a),
         Command::Export(a) => export::run(a),
+        Command::ImportIso(a) => import_iso::run(a),
         Command::Sweep(a) => sweep::run(*a),
         Command::Check { deck, set } => match load(&deck, &set.options(deck::Checks::default())) {
             Some(l) => {

@@ -103,6 +103,7 @@ pub fn channel_text(c: &IsoChannel, test_object: char) -> String {
         ("Channel code", c.code.clone()),
         ("Laboratory channel code", or_novalue(&c.lab_code).to_string()),
         ("Customer channel code", NO_VALUE.into()),
+        ("Reference channel", "implicit".into()),
         ("Test object number", test_object.to_string()),
         ("Name of the channel", or_novalue(&c.name).to_string()),
         ("Location", code.get(2..12).unwrap_or(NO_VALUE).to_string()),

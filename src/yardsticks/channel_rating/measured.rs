@@ -2,6 +2,7 @@
 //! (time, value) column pairs, one per subject, with what the file says of its units.
 
 use super::{CompareError, OptionNames};
+use crate::exchange::iso_mme::{self, IsoChannel};
 use crate::plot::PlotError;
 use crate::plot::series::{self, Series, Table};
 use crate::yardsticks::units::{self, Dimension};
@@ -47,6 +48,42 @@ fn has_unit_header(file: &Path) -> Result<bool, CompareError> {
         .is_some_and(|h| h.trim().ends_with(']') && h.contains(" [")))
 }
 
+fn iso_series(c: IsoChannel) -> (Series, Option<String>) {
+    let t = c.times();
+    let unit = c.unit.as_deref().map(iso_mme::hsm_unit_label);
+    (
+        Series {
+            label: c.code,
+            t,
+            y: c.values,
+        },
+        unit,
+    )
+}
+
+/// The curves of an ISO-MME source (times in seconds): a channel file, or the channel
+/// of a test header `.mme` named by its code (`TEST.mme:11HEAD0000VHACX0`; every
+/// channel without one).
+fn iso_curves(
+    file: &Path,
+    column: Option<&str>,
+) -> Result<(Vec<Series>, Vec<Option<String>>), CompareError> {
+    let channels = if iso_mme::read::is_test_header(file) {
+        match column {
+            Some(code) => vec![iso_mme::read::read_test_channel(file, code).map_err(CompareError)?],
+            None => iso_mme::read::test_channels(file)
+                .map_err(CompareError)?
+                .iter()
+                .map(|(_, f)| iso_mme::read::read_channel(f))
+                .collect::<Result<_, _>>()
+                .map_err(CompareError)?,
+        }
+    } else {
+        vec![iso_mme::read::read_channel(file).map_err(CompareError)?]
+    };
+    Ok(channels.into_iter().map(iso_series).unzip())
+}
+
 pub(super) fn time_unit(label: &str, whose: &str) -> Result<f64, CompareError> {
     units::si_factor(label, Dimension::TIME).map_err(|e| {
         CompareError(format!(
@@ -86,7 +123,10 @@ impl MeasuredSource {
             )));
         }
         let (curves, label, units): (Vec<Series>, Option<String>, Vec<Option<String>>) =
-            if has_unit_header(&file)? {
+            if iso_mme::read::is_test_header(&file) || iso_mme::read::is_channel_file(&file) {
+                let (c, u) = iso_curves(&file, column)?;
+                (c, Some("s".into()), u)
+            } else if has_unit_header(&file)? {
                 let t = Table::read(&file)?;
                 let names: Vec<String> = t.header.iter().skip(1).map(|h| h.0.clone()).collect();
                 let mut curves = Vec::new();
