@@ -7,8 +7,8 @@ use hsm::exchange::iso_mme::codes::{Occupant, is_code_part};
 use hsm::exchange::iso_mme::from_run::{ExportOptions, channels_of_tables, parse_map};
 use hsm::exchange::iso_mme::write::{TestHeader, write_test};
 use hsm::exchange::opensim;
-use hsm::plot::series::{RESULT_FILES, Table};
 use hsm::output::read_plot_file;
+use hsm::plot::series::{RESULT_FILES, Table};
 use hsm::yardsticks::units::{Dimension, si_factor};
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -136,7 +136,12 @@ fn one_char(s: &str, flag: &str) -> Result<char, String> {
 }
 
 /// The ISO-MME folder of the run whose plot file is `plot_path`.
-fn export_iso(a: &ExportArgs, plot_path: &Path, title: &str, dir: &Path) -> Result<PathBuf, String> {
+fn export_iso(
+    a: &ExportArgs,
+    plot_path: &Path,
+    title: &str,
+    dir: &Path,
+) -> Result<PathBuf, String> {
     if !is_code_part(&a.iso_occupant, 2) {
         return Err(format!(
             "--iso-occupant {}: expected two upper-case letters or digits (00, VH, H3, ...)",
@@ -149,11 +154,19 @@ fn export_iso(a: &ExportArgs, plot_path: &Path, title: &str, dir: &Path) -> Resu
             position: one_char(&a.iso_position, "iso-position")?,
             model: a.iso_occupant.clone(),
         },
-        map: a.iso_map.iter().map(|m| parse_map(m)).collect::<Result<_, _>>()?,
+        map: a
+            .iso_map
+            .iter()
+            .map(|m| parse_map(m))
+            .collect::<Result<_, _>>()?,
         mapped_only: a.iso_mapped_only,
     };
     let folder = plot_path.parent().unwrap_or(Path::new("."));
-    let folder = if folder.as_os_str().is_empty() { Path::new(".") } else { folder };
+    let folder = if folder.as_os_str().is_empty() {
+        Path::new(".")
+    } else {
+        folder
+    };
     let mut tables = vec![];
     for f in RESULT_FILES {
         let p = folder.join(f);
@@ -180,7 +193,11 @@ fn export_iso(a: &ExportArgs, plot_path: &Path, title: &str, dir: &Path) -> Resu
         test_type: "simulation".into(),
         comments: vec![
             title.to_string(),
-            format!("hsm {} results of {}", env!("CARGO_PKG_VERSION"), plot_path.display()),
+            format!(
+                "hsm {} results of {}",
+                env!("CARGO_PKG_VERSION"),
+                plot_path.display()
+            ),
             "unfiltered (filter class 0); axes SAE J211: x forward, y right, z down".into(),
         ],
     };

@@ -38,8 +38,9 @@ fn read(spec: &str) -> Result<IsoChannel, String> {
 
 /// The factor from one unit label to another of the same dimension.
 fn convert(from: &str, to: &str, what: &str) -> Result<f64, String> {
-    let f = units::parse(from)
-        .ok_or_else(|| format!("{what}: the unit '{from}' is not one hsm recognises; give --unit"))?;
+    let f = units::parse(from).ok_or_else(|| {
+        format!("{what}: the unit '{from}' is not one hsm recognises; give --unit")
+    })?;
     let t = units::parse(to)
         .ok_or_else(|| format!("{what}: the unit '{to}' is not one hsm recognises"))?;
     if f.dimension != t.dimension {
@@ -54,8 +55,17 @@ fn convert(from: &str, to: &str, what: &str) -> Result<f64, String> {
 
 /// The `*CURVE` group: definition card, then two (time, value) pairs a card, free
 /// format, every number the shortest decimal that reads back exactly.
-pub fn curve_cards(c: &IsoChannel, id: u32, time_scale: f64, value_scale: f64, title: &str) -> String {
-    let mut out = format!("*CURVE\n$     LCID      NPTS    EXTRAP TITLE\n{id}, {}, 0, {title}\n", c.values.len());
+pub fn curve_cards(
+    c: &IsoChannel,
+    id: u32,
+    time_scale: f64,
+    value_scale: f64,
+    title: &str,
+) -> String {
+    let mut out = format!(
+        "*CURVE\n$     LCID      NPTS    EXTRAP TITLE\n{id}, {}, 0, {title}\n",
+        c.values.len()
+    );
     let pts: Vec<(f64, f64)> = c
         .times()
         .iter()

@@ -55,7 +55,10 @@ fn axis(c: char) -> char {
 /// The kind of a body, node or cross-section quantity (`ax`, `wy`, `fz`, ...).
 fn vector_kind(q: &str) -> Option<Kind> {
     let (stem, last) = q.split_at(q.len().checked_sub(1)?);
-    let dir = last.chars().next().filter(|c| matches!(c, 'x' | 'y' | 'z' | 'w'))?;
+    let dir = last
+        .chars()
+        .next()
+        .filter(|c| matches!(c, 'x' | 'y' | 'z' | 'w'))?;
     let (physical, mappable) = match stem {
         "" => (DISPLACEMENT, false),
         "d" => (DISPLACEMENT, true),
@@ -94,7 +97,10 @@ fn scalar(physical: Physical) -> Kind {
 /// `E.relative_error`).
 pub fn kind_of(channel: &str, unit: &str) -> Option<Kind> {
     let (item, q) = channel.split_once('.')?;
-    let prefix: String = item.chars().take_while(|c| c.is_ascii_alphabetic()).collect();
+    let prefix: String = item
+        .chars()
+        .take_while(|c| c.is_ascii_alphabetic())
+        .collect();
     match prefix.as_str() {
         "B" | "N" | "XS" => return vector_kind(q),
         "S" => {
@@ -165,8 +171,7 @@ pub const UNFILTERED: char = '0';
 /// Whether `s` is `n` upper-case letters or digits (the characters of a code).
 pub fn is_code_part(s: &str, n: usize) -> bool {
     s.len() == n
-        && s
-            .chars()
+        && s.chars()
             .all(|c| c.is_ascii_digit() || c.is_ascii_uppercase())
 }
 

@@ -120,9 +120,12 @@ pub fn read_channel(path: &Path) -> Result<IsoChannel, String> {
     }
     let first = number("Time of first sample")?;
     if let Some((v, l)) = get("Number of samples") {
-        let n: usize = v
-            .parse()
-            .map_err(|_| at(l, format!("Number of samples: expected a count, found '{v}'")))?;
+        let n: usize = v.parse().map_err(|_| {
+            at(
+                l,
+                format!("Number of samples: expected a count, found '{v}'"),
+            )
+        })?;
         if n != values.len() {
             return Err(at(
                 l,

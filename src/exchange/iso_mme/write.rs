@@ -45,7 +45,10 @@ pub fn chn_text(channels: &[IsoChannel]) -> String {
     let _ = writeln!(
         out,
         "{}",
-        header_line("Instrumentation standard", "SAE J211 sign convention (simulation)")
+        header_line(
+            "Instrumentation standard",
+            "SAE J211 sign convention (simulation)"
+        )
     );
     let _ = writeln!(
         out,
@@ -101,7 +104,10 @@ pub fn channel_text(c: &IsoChannel, test_object: char) -> String {
     let opt = |x: Option<f64>| x.map_or(NO_VALUE.to_string(), sample);
     let fields: Vec<(&str, String)> = vec![
         ("Channel code", c.code.clone()),
-        ("Laboratory channel code", or_novalue(&c.lab_code).to_string()),
+        (
+            "Laboratory channel code",
+            or_novalue(&c.lab_code).to_string(),
+        ),
         ("Customer channel code", NO_VALUE.into()),
         ("Reference channel", "implicit".into()),
         ("Test object number", test_object.to_string()),
