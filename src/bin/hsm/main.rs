@@ -81,7 +81,7 @@ enum Command {
     Fit(fit::FitArgs),
     /// Filter the columns of a CSV (first column time) with the SAE J211-1 channel filter.
     Filter(filter::FilterArgs),
-    /// A finished run's results in other tools' formats: OpenSim body kinematics (.sto).
+    /// A finished run's results in other tools' formats: OpenSim body kinematics (.sto), ISO-MME test folders.
     Export(export::ExportArgs),
     /// An ISO-MME channel (a measured pulse) as a deck's *CURVE group on stdout.
     ImportIso(import_iso::ImportIsoArgs),

@@ -22,7 +22,8 @@ pub struct RateArgs {
     #[arg(long, required = true)]
     channel: Vec<String>,
     /// Measured curves: an hsm-style CSV (`t [ms],name [unit],...`) or a file of
-    /// (time, value) column pairs, one per subject; `:COLUMN` picks one column or
+    /// (time, value) column pairs, one per subject, or ISO-MME (a channel file
+    /// TEST/Channel/TEST.001, or TEST.mme:CODE); `:COLUMN` picks one column or
     /// subject (default: all). Repeat for several. Channels and measured sources pair
     /// in order; a single one of either goes with each of the other.
     #[arg(long, required = true)]
