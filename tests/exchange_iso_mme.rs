@@ -122,6 +122,24 @@ fn dri_step_run_round_trips_through_iso_mme() {
             .join(format!("Channel/dri.{:03}", n + 1))
             .exists()
     );
+    // Exported again to the same folder with fewer channels: no stale channel files.
+    let o = hsm(&[
+        "export",
+        run.to_str().unwrap(),
+        "--iso-mme",
+        mme.parent().unwrap().to_str().unwrap(),
+        "--iso-map",
+        "B2=HEAD0000",
+        "--iso-mapped-only",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let files = std::fs::read_dir(mme.parent().unwrap().join("Channel"))
+        .unwrap()
+        .count();
+    let listed = test_channels(&mme).unwrap().len();
+    assert!(listed < n);
+    assert_eq!(files, listed + 1, "channel files and the .chn");
 }
 
 #[test]
@@ -211,6 +229,12 @@ fn a_test_folder_in_the_published_layout_is_read() {
     assert_eq!(c.values, [0.0, -1.5, -3.0, -1.5]);
     assert_eq!(c.unit.as_deref(), Some("g"));
     assert_eq!(c.times(), [-0.001, -0.0005, 0.0, 0.0005]);
+    // hsm-plot's measured reader takes the channel file too, named by its code.
+    let m = hsm::plot::series::read_measured(&dir.join("Channel/T1.002")).unwrap();
+    assert_eq!(m.len(), 1);
+    assert_eq!(m[0].label, "10SLED000000ACXD");
+    assert_eq!(m[0].t, [-0.001, -0.0005, 0.0, 0.0005]);
+    assert_eq!(m[0].y, [0.0, -1.5, -3.0, -1.5]);
     // A missing channel names the codes there are; a channel file missing.
     let e = read_test_channel(&mme, "11HEAD0000H3ACZA").unwrap_err();
     assert!(e.contains("11HEAD0000H3ACXA, 10SLED000000ACXD"), "{e}");

@@ -308,7 +308,34 @@ fn is_time_header(h: &str) -> bool {
 /// whose pair's first field names the subject. A pair may end early (empty fields
 /// from there on). A pair whose first field names time (`time [ms],force [N]`)
 /// is named by its second field.
+///
+/// An ISO-MME channel file (`TEST/Channel/TEST.001`) or test header (`TEST.mme`, every
+/// channel) is read as its channels, each named by its code, times in seconds
+/// (docs/exchange.md, Reading ISO-MME).
 pub fn read_measured(path: &Path) -> Result<Vec<Series>, PlotError> {
+    use crate::exchange::iso_mme::read as iso;
+    if iso::is_test_header(path) || iso::is_channel_file(path) {
+        let files = if iso::is_test_header(path) {
+            iso::test_channels(path)
+                .map_err(PlotError::Request)?
+                .into_iter()
+                .map(|(_, f)| f)
+                .collect()
+        } else {
+            vec![path.to_path_buf()]
+        };
+        return files
+            .iter()
+            .map(|f| {
+                let c = iso::read_channel(f).map_err(PlotError::Request)?;
+                Ok(Series {
+                    label: c.code.clone(),
+                    t: c.times(),
+                    y: c.values,
+                })
+            })
+            .collect();
+    }
     let lines = read_lines(path)?;
     let Some(first) = lines.first() else {
         return Err(PlotError::format(

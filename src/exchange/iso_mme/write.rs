@@ -155,6 +155,20 @@ pub fn write_test(
     let io = |p: &Path, e: std::io::Error| format!("{}: {e}", p.display());
     let chan_dir = dir.join("Channel");
     std::fs::create_dir_all(&chan_dir).map_err(|e| io(&chan_dir, e))?;
+    // Channel files of an earlier export to the same folder would outlive a shorter
+    // channel list: remove `<test>.NNN` first.
+    let prefix = format!("{}.", header.number);
+    for e in std::fs::read_dir(&chan_dir).map_err(|e| io(&chan_dir, e))? {
+        let p = e.map_err(|e| io(&chan_dir, e))?.path();
+        let name = p.file_name().map(|n| n.to_string_lossy().into_owned());
+        let stale = name
+            .as_deref()
+            .and_then(|n| n.strip_prefix(&prefix))
+            .is_some_and(|x| x.len() == 3 && x.chars().all(|c| c.is_ascii_digit()));
+        if stale {
+            std::fs::remove_file(&p).map_err(|e| io(&p, e))?;
+        }
+    }
     let mme = dir.join(format!("{}.mme", header.number));
     std::fs::write(&mme, mme_text(header)).map_err(|e| io(&mme, e))?;
     let chn = chan_dir.join(format!("{}.chn", header.number));
