@@ -39,9 +39,14 @@ fn sweep(dir: &Path, args: &[&str]) -> (i32, String) {
         .env("CI", "true")
         .output()
         .unwrap();
+    // Summaries come on stdout, diagnostics on stderr: both are looked at.
     (
         o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
+        format!(
+            "{}{}",
+            String::from_utf8_lossy(&o.stdout),
+            String::from_utf8_lossy(&o.stderr)
+        ),
     )
 }
 

@@ -68,8 +68,10 @@ pub fn scripts(
     array += &format!("#SBATCH --array=0-{}\n", n - 1);
     array +=
         "# One shard per array task: shard I/N (I from 0) runs cases k with (k - 1) mod N = I.\n";
+    // No --quiet: the shard's summary lines (cases to run, cases run) are its log; the
+    // progress bar stays off anyway, as the log is not a terminal.
     array += &common(&format!(
-        "--shard \"${{SLURM_ARRAY_TASK_ID}}/{n}\" --threads \"${{SLURM_CPUS_PER_TASK:-{cpus}}}\" --quiet"
+        "--shard \"${{SLURM_ARRAY_TASK_ID}}/{n}\" --threads \"${{SLURM_CPUS_PER_TASK:-{cpus}}}\""
     ));
     let mut gather = header(
         &format!("hsm-{stem}-gather"),

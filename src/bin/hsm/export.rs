@@ -203,8 +203,8 @@ fn export_iso(
     };
     if !run.skipped.is_empty() && !a.quiet {
         eprintln!(
-            "hsm export: ISO-MME has no physical dimension for {} channel(s), not written: {}",
-            run.skipped.len(),
+            "hsm export: ISO-MME has no physical dimension for {}, not written: {}",
+            hsm::output::counted(run.skipped.len() as u64, "channel", "channels"),
             run.skipped.join(", ")
         );
     }

@@ -78,7 +78,7 @@ pub fn run(a: SweepArgs) -> ExitCode {
         return write_slurm(&a, &out, cases.len());
     }
     if a.gather {
-        return gather(&study, &out, &cases);
+        return gather(&study, &out, &cases, a.quiet);
     }
     if a.threads > 0 {
         let _ = rayon::ThreadPoolBuilder::new()
@@ -95,12 +95,17 @@ pub fn run(a: SweepArgs) -> ExitCode {
         Some(s) => format!("shard {s}: {} of {}", mine.len(), cases.len()),
         None => format!("{}", cases.len()),
     };
-    eprintln!(
-        "{}: {which} cases, {} to run ({} already done) in {}",
-        a.study.display(),
-        todo.len(),
-        mine.len() - todo.len(),
-        out.display()
+    // Summaries on stdout, diagnostics on stderr, as every hsm command
+    // (docs/output-format.md, "What the programs print").
+    summary_line(
+        a.quiet,
+        format!(
+            "{}: {which} cases, {} to run ({} already done) in {}",
+            a.study.display(),
+            todo.len(),
+            mine.len() - todo.len(),
+            out.display()
+        ),
     );
     if let Err(e) = std::fs::create_dir_all(&out) {
         eprintln!(
@@ -133,10 +138,13 @@ pub fn run(a: SweepArgs) -> ExitCode {
         .iter()
         .filter(|r| r.message.starts_with("cannot write the status file"))
         .count();
-    eprintln!(
-        "{} run in {seconds:.2} s ({})",
-        hsm::output::counted(records.len() as u64, "case", "cases"),
-        status_counts(&records.iter().map(|r| r.status).collect::<Vec<_>>())
+    summary_line(
+        a.quiet,
+        format!(
+            "{} run in {seconds:.2} s ({})",
+            hsm::output::counted(records.len() as u64, "case", "cases"),
+            status_counts(&records.iter().map(|r| r.status).collect::<Vec<_>>())
+        ),
     );
     let code = if unwritten > 0 {
         ExitCode::from(1)
@@ -146,8 +154,15 @@ pub fn run(a: SweepArgs) -> ExitCode {
     if a.shard.is_some() {
         return code;
     }
-    let gathered = gather(&study, &out, &cases);
+    let gathered = gather(&study, &out, &cases, a.quiet);
     if unwritten > 0 { code } else { gathered }
+}
+
+/// A summary line: stdout, none with `-q`.
+fn summary_line(quiet: bool, line: String) {
+    if !quiet {
+        println!("{line}");
+    }
 }
 
 fn status_counts(s: &[Status]) -> String {
@@ -164,7 +179,7 @@ fn status_counts(s: &[Status]) -> String {
     }
 }
 
-fn gather(study: &study::Study, out: &Path, cases: &[sampling::Case]) -> ExitCode {
+fn gather(study: &study::Study, out: &Path, cases: &[sampling::Case], quiet: bool) -> ExitCode {
     let s = summary::gather(study, out, cases);
     if let Err(e) = summary::write(out, &s) {
         eprintln!(
@@ -180,12 +195,15 @@ fn gather(study: &study::Study, out: &Path, cases: &[sampling::Case]) -> ExitCod
         .map(|(w, n)| format!("{n} {}", w.word()))
         .chain((!s.missing.is_empty()).then(|| format!("{} missing", s.missing.len())))
         .collect();
-    eprintln!(
-        "{}: {} ({}); summary in {}",
-        study.file.display(),
-        hsm::output::counted(cases.len() as u64, "case", "cases"),
-        counts.join(", "),
-        out.join("summary.csv").display()
+    summary_line(
+        quiet,
+        format!(
+            "{}: {} ({}); summary in {}",
+            study.file.display(),
+            hsm::output::counted(cases.len() as u64, "case", "cases"),
+            counts.join(", "),
+            out.join("summary.csv").display()
+        ),
     );
     if s.missing.is_empty() {
         ExitCode::SUCCESS
