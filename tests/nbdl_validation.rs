@@ -152,6 +152,16 @@ fn evaluate(pid: &str) -> Volunteer {
     }
 }
 
+/// Mean and SD over the volunteers of peak `i`'s time (`|p| p.0`) or value (`|p| p.1`).
+fn band(results: &[Volunteer], i: usize, part: fn(&(f64, f64)) -> f64) -> (f64, f64) {
+    mean_sd(
+        &results
+            .iter()
+            .map(|r| part(&r.measured_peaks[i]))
+            .collect::<Vec<_>>(),
+    )
+}
+
 fn mean_sd(v: &[f64]) -> (f64, f64) {
     let n = v.len() as f64;
     let m = v.iter().sum::<f64>() / n;
@@ -211,18 +221,8 @@ fn nbdl_volunteer_decks_keep_their_ratings_peaks_and_ranges_of_motion() {
     );
     println!("|---|---|---|{}", "---|".repeat(4));
     for (i, &(_, _, name)) in PEAKS.iter().enumerate() {
-        let (m, sd) = mean_sd(
-            &results
-                .iter()
-                .map(|r| r.measured_peaks[i].1)
-                .collect::<Vec<_>>(),
-        );
-        let (tm, _) = mean_sd(
-            &results
-                .iter()
-                .map(|r| r.measured_peaks[i].0)
-                .collect::<Vec<_>>(),
-        );
+        let (m, sd) = band(&results, i, |p| p.1);
+        let (tm, _) = band(&results, i, |p| p.0);
         let cells: Vec<String> = results
             .iter()
             .map(|r| {
@@ -247,12 +247,7 @@ fn nbdl_volunteer_decks_keep_their_ratings_peaks_and_ranges_of_motion() {
     // and 14 of the 20 peaks in all at the calibration (asserted: at least 13).
     let mut inside = 0;
     for (i, &(_, _, name)) in PEAKS.iter().enumerate() {
-        let (m, sd) = mean_sd(
-            &results
-                .iter()
-                .map(|r| r.measured_peaks[i].1)
-                .collect::<Vec<_>>(),
-        );
+        let (m, sd) = band(&results, i, |p| p.1);
         for (pid, r) in PIDS.iter().zip(&results) {
             let ok = (r.run_peaks[i].1 - m).abs() <= 2.0 * sd;
             inside += usize::from(ok);
