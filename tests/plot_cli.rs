@@ -183,12 +183,9 @@ fn a_missing_channel_and_a_bad_size_are_explained() {
     assert!(se.contains("expected WIDTHxHEIGHT"), "{se}");
 }
 
-/// Regression (issue 18: "hsm-plot: : No such file or directory"): `hsm-plot requests
-/// RUN.hsp` run in the results folder, the plot file named without a folder, reads the
-/// CSV files beside it and draws each *PLOT request.
-#[test]
-fn requests_with_the_plot_file_named_without_a_folder_reads_the_run_beside_it() {
-    let dir = temp("requests-bare");
+/// decks/dri_step.hsm with one *PLOT request (B2.az), written as `dir/plotted.hsm` and run
+/// with `hsm run -q -o out` from `dir`; the run's output, checked to have succeeded.
+fn run_plotted_dri_step(dir: &Path, out: &str) -> std::process::Output {
     let deck =
         std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("decks/dri_step.hsm"))
             .unwrap()
@@ -198,11 +195,21 @@ fn requests_with_the_plot_file_named_without_a_folder_reads_the_run_beside_it() 
             );
     std::fs::write(dir.join("plotted.hsm"), deck).unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_hsm"))
-        .args(["run", "plotted.hsm", "-q", "-o", "."])
-        .current_dir(&dir)
+        .args(["run", "plotted.hsm", "-q", "-o", out])
+        .current_dir(dir)
         .output()
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
+}
+
+/// Regression (issue 18: "hsm-plot: : No such file or directory"): `hsm-plot requests
+/// RUN.hsp` run in the results folder, the plot file named without a folder, reads the
+/// CSV files beside it and draws each *PLOT request.
+#[test]
+fn requests_with_the_plot_file_named_without_a_folder_reads_the_run_beside_it() {
+    let dir = temp("requests-bare");
+    run_plotted_dri_step(&dir, ".");
     let o = Command::new(env!("CARGO_BIN_EXE_hsm-plot"))
         .args(["requests", "plotted.hsp"])
         .current_dir(&dir)
@@ -225,20 +232,7 @@ fn requests_with_the_plot_file_named_without_a_folder_reads_the_run_beside_it() 
 #[test]
 fn output_folders_are_created_quiet_is_quiet_and_a_lost_deck_is_a_warning() {
     let dir = temp("folders");
-    let deck =
-        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("decks/dri_step.hsm"))
-            .unwrap()
-            .replace(
-                "*END",
-                "*PLOT\nB2.az                         occupant acceleration\n*END",
-            );
-    std::fs::write(dir.join("plotted.hsm"), deck).unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_hsm"))
-        .args(["run", "plotted.hsm", "-q", "-o", "run"])
-        .current_dir(&dir)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = run_plotted_dri_step(&dir, "run");
     assert!(o.stdout.is_empty(), "hsm run -q prints no summary");
     let hsp = dir.join("run/plotted.hsp");
     let hsp = hsp.to_str().unwrap();
