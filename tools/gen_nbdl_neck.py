@@ -268,8 +268,8 @@ def rot_group(i):
     return rot_groups().index((ky, kz)) + 1
 
 
-def model_cards(d, v, fit):
-    """The model of volunteer slot v (ids offset by 1000 v), as deck cards."""
+def model_cards(d, v):
+    """Writes the model of volunteer slot v (ids offset by 1000 v) as deck cards."""
     o = 1000 * v
     bid = lambda b: o + b  # noqa: E731
     nid = lambda b, k: o * 100 + 100 * b + k if b != HEAD else o * 100 + 1000 + k  # noqa: E731
@@ -430,7 +430,6 @@ def model_cards(d, v, fit):
     d.w("%d, 1, %d, %d, %d, , %d" % (o + 1, nid(T1, 91), nid(T1, 92), nid(T1, 93), side))
     d.w("%s, , , %s" % (f(K_CHIN), f(C_CHIN)))
     d.w("%d, %d" % (o + 1, nid(HEAD, 98)))
-    return mus
 
 
 def shared_curves(d):
@@ -556,7 +555,7 @@ def volunteer_deck(pid, data, cmd):
     d.w("*TITLE")
     d.w("NBDL %s 15 g frontal: anatomical head-neck model, measured T1 motion" % pid.replace("PID ", ""))
     control(d, DT_OUT)
-    model_cards(d, 0, False)
+    model_cards(d, 0)
     t1_curves(d, 0, pid, data)
     shared_curves(d)
     inputs(d, 0)
@@ -597,7 +596,7 @@ def calibration_deck(data, cmd):
     d.w("NBDL 1635-1638 15 g frontal: four anatomical neck models, calibration")
     control(d, DT_OUT_FIT, T_END, T_END)
     for v in range(len(PIDS)):
-        model_cards(d, v, True)
+        model_cards(d, v)
     for v, pid in enumerate(PIDS):
         t1_curves(d, v, pid, data)
     shared_curves(d)
